@@ -1,0 +1,76 @@
+# DEMCONCRETE: discrete element model of (reinforced) concrete under impact, built into LAMMPS.
+cmake_minimum_required(VERSION 3.20)
+project(demconcrete VERSION 0.1.0 LANGUAGES C CXX)
+
+# ccache whenever present (the setup script installs it)
+find_program(DEM_CCACHE ccache)
+if(DEM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${DEM_CCACHE} CACHE STRING "")
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${DEM_CCACHE} CACHE STRING "")
+  set(CMAKE_CUDA_COMPILER_LAUNCHER ${DEM_CCACHE} CACHE STRING "")
+endif()
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(cmake/DemLammpsSource.cmake)
+
+# LAMMPS configuration that DEMCONCRETE needs (user may still override on the command line)
+option(BUILD_SHARED_LIBS "Build shared liblammps (needed by the Python module)" ON)
+option(BUILD_OMP "Build with OpenMP" ON)
+foreach(_pkg MOLECULE GRANULAR BPM PLUGIN)
+  set(PKG_${_pkg} ON CACHE BOOL "LAMMPS package ${_pkg} (required by DEMCONCRETE)" FORCE)
+endforeach()
+option(DEM_ENABLE_TESTING "Build the DEMCONCRETE test suite" ON)
+
+# CUDA: on when nvcc is found, unless -DDEM_ENABLE_CUDA=off
+include(CheckLanguage)
+check_language(CUDA)
+if(CMAKE_CUDA_COMPILER)
+  set(_dem_cuda_default ON)
+else()
+  set(_dem_cuda_default OFF)
+endif()
+option(DEM_ENABLE_CUDA "Build lib/gpu_dem (CUDA)" ${_dem_cuda_default})
+set(DEM_CUDA_ARCH "90" CACHE STRING "CUDA architectures for lib/gpu_dem (CMake syntax; '90' = sm_90 SASS + compute_90 PTX)")
+
+# 1) DEMCONCRETE styles join LAMMPS's global style lists before LAMMPS writes style_*.h
+include(${DEM_LAMMPS_TREE}/cmake/Modules/StyleHeaderUtils.cmake)
+set(DEM_PKG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/DEMCONCRETE)
+RegisterStyles(${DEM_PKG_DIR})
+RegisterPackages(${DEM_PKG_DIR})
+
+# 2) the unmodified LAMMPS CMake project (targets lammps, lmp)
+add_subdirectory(${DEM_LAMMPS_TREE}/cmake ${CMAKE_BINARY_DIR}/lammps)
+
+# 3) our sources into liblammps
+find_package(Eigen3 REQUIRED NO_MODULE)
+file(GLOB DEM_SOURCES CONFIGURE_DEPENDS ${DEM_PKG_DIR}/*.cpp)
+target_sources(lammps PRIVATE ${DEM_SOURCES})
+# src/ for the "DEMCONCRETE/<file>.h" includes of the generated packages_*.h
+target_include_directories(lammps PRIVATE ${DEM_PKG_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src
+                                          ${CMAKE_CURRENT_SOURCE_DIR}/lib/gpu_dem/include)
+target_link_libraries(lammps PRIVATE Eigen3::Eigen)
+# flags for our sources only, so that LAMMPS's own objects keep their compile lines (ccache hits)
+set_property(SOURCE ${DEM_SOURCES} TARGET_DIRECTORY lammps APPEND PROPERTY COMPILE_DEFINITIONS DEMC_VERSION="${PROJECT_VERSION}")
+# no FMA contraction: the CPU styles and the CUDA kernels evaluate the same law to the same bits
+set_property(SOURCE ${DEM_SOURCES} TARGET_DIRECTORY lammps APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
+
+if(DEM_ENABLE_CUDA)
+  add_subdirectory(lib/gpu_dem)
+  target_link_libraries(lammps PRIVATE gpu_dem)
+  set_property(SOURCE ${DEM_SOURCES} TARGET_DIRECTORY lammps APPEND PROPERTY COMPILE_DEFINITIONS DEMC_HAVE_CUDA)
+endif()
+
+# Python module: a copy of LAMMPS's python/lammps next to liblammps (no pip, no wheel)
+set(DEM_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
+add_custom_target(dem-python ALL
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${DEM_LAMMPS_TREE}/python/lammps ${DEM_PYTHON_DIR}/lammps
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/python/demconcrete ${DEM_PYTHON_DIR}/demconcrete
+  COMMENT "Python modules lammps and demconcrete in ${DEM_PYTHON_DIR}")
+add_dependencies(dem-python lammps)
+
+if(DEM_ENABLE_TESTING)
+  enable_testing()
+  add_subdirectory(unittest)
+endif()

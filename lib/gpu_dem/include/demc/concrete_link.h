@@ -1,0 +1,323 @@
+// Cohesive concrete link (physics.md sections 2-5): linear elastic compression, tension with
+// linear softening and damage-secant unloading, incremental objective shear with a modified
+// Mohr-Coulomb strength, tension and shear breakage, a compression-only frictional remnant after
+// breakage, and an optional moment transfer law. Written once for the CPU styles and the CUDA
+// kernels; sign convention: compression positive, forces are those exerted on j by i.
+#ifndef DEMC_CONCRETE_LINK_H
+#define DEMC_CONCRETE_LINK_H
+
+#include "demc/kinematics.h"
+
+namespace demc {
+
+enum RotationMode { ROT_FREE = 0, ROT_BLOCKED = 1, ROT_MTL = 2 };
+// what a broken link leaves behind (physics.md section 5)
+enum RemnantMode { REMNANT_NONE = 0, REMNANT_SHEAR = 1, REMNANT_ALL = 2 };
+enum LinkStatus { LINK_INTACT = 0, LINK_REMNANT = 1 };
+enum LinkEvent {
+  EV_NONE = 0,
+  EV_BREAK_TENSION = 1,     // opening beyond the rupture opening
+  EV_BREAK_SHEAR = 2,       // Mohr-Coulomb strength exceeded
+  EV_REMNANT_SEPARATED = 3  // a frictional remnant opened and was removed
+};
+
+struct ConcreteParams {
+  double E;           // micro Young modulus E_mu [Pa]
+  double rs;          // K_s / K_n [-]
+  double T;           // local tensile strength [Pa]
+  double C0;          // local cohesion [Pa]
+  double tan_phi_i;   // internal friction of intact links
+  double tan_phi_c;   // friction of remnants
+  double zeta;        // softening factor: rupture opening = (1 + zeta) x elastic limit opening
+  int remnant;        // RemnantMode
+  double remnant_open;// REMNANT_ALL: remnant removed once D > remnant_open * D0
+  int coupling;       // 1: cohesion decreases with tensile damage, C = C0 (1 - d)
+  int rotation;       // RotationMode
+  double beta_r, eta_r, beta_tw, eta_tw;  // MTL: k_r = beta_r Ks Ri Rj, |M_r| <= eta_r min(R) |Fn|
+};
+
+// Per-link state, stored as bond history; field 0 must be D0 (BondBPM convention).
+struct LinkState {
+  double D0;      // reference distance [m]
+  double S;       // interaction surface [m^2]
+  double dmax;    // largest opening D - D0 reached [m]
+  double status;  // LinkStatus
+  vec3 Fs;        // shear force on j [N]
+  vec3 Mr;        // rolling moment on j (MTL) [N m]
+  double Mt;      // twisting moment on j about n (MTL) [N m]
+};
+constexpr int LINK_STATE_SIZE = 11;
+
+struct LinkResult {
+  vec3 F;             // force on j (on i: -F)
+  vec3 Ti, Tj;        // torques on i and j
+  double Kn, Ks;      // stiffnesses for the critical time step (initial K_n also when softening)
+  double Kr, Ktw;     // MTL rotational stiffnesses
+  double li, lj;      // lever arms
+  vec3 n;             // unit normal i -> j
+  double Fn;          // normal force, compression positive
+  double delta;       // opening D - D0
+  double damage;      // 1 - K_secant / K_n, 1 for remnants
+  double e_el;        // elastic energy stored after the step [J]
+  double w_frac;      // energy dissipated this step by softening and breakage [J]
+  double w_fric;      // energy dissipated this step by friction and plastic moments [J]
+  int event;          // LinkEvent of this step
+  int removed;        // 1: the pair no longer interacts, the link must be deleted
+};
+
+DEMC_HD double link_kn(const ConcreteParams &p, double S, double D0) { return p.E * S / D0; }
+
+// Tensile force magnitude on the softening envelope at opening delta (>= 0).
+DEMC_HD double tension_envelope(double Kn, double Ft, double zeta, double delta)
+{
+  double del_el = Ft / Kn;
+  if (delta <= del_el) return Kn * delta;
+  if (zeta <= 0.0) return 0.0;
+  double f = Ft - (Kn / zeta) * (delta - del_el);
+  return f > 0.0 ? f : 0.0;
+}
+
+// Energy dissipated by the normal law once the opening history reached dm (exact for the
+// linear-softening envelope with secant unloading): area under the envelope up to dm minus the
+// energy the secant spring still stores at dm.
+DEMC_HD double softening_dissipation(double Kn, double Ft, double zeta, double dm)
+{
+  double del_el = Ft / Kn;
+  if (dm <= del_el) return 0.0;
+  double fe = tension_envelope(Kn, Ft, zeta, dm);
+  double del_r = del_el * (1.0 + zeta);
+  if (dm >= del_r) return 0.5 * Ft * del_r;
+  return 0.5 * Ft * del_el + 0.5 * (dm - del_el) * (Ft + fe) - 0.5 * fe * dm;
+}
+
+// Fracture energy of one link: 0.5 T^2/E_mu (1 + zeta) S D0.
+DEMC_HD double link_fracture_energy(const ConcreteParams &p, double S, double D0)
+{
+  double Kn = link_kn(p, S, D0);
+  double Ft = p.T * S;
+  return 0.5 * Ft * (Ft / Kn) * (1.0 + p.zeta);
+}
+
+DEMC_HD void link_init(LinkState &s, double D0, double S)
+{
+  s.D0 = D0;
+  s.S = S;
+  s.dmax = 0.0;
+  s.status = LINK_INTACT;
+  s.Fs = vec3{0.0, 0.0, 0.0};
+  s.Mr = vec3{0.0, 0.0, 0.0};
+  s.Mt = 0.0;
+}
+
+// One time step of a concrete link: updates the state and returns forces, torques, stiffnesses,
+// energies and the event. dt is the current time step.
+DEMC_HD LinkResult concrete_link_step(const ConcreteParams &p, PairKin k, LinkState &s, double dt)
+{
+  if (p.rotation == ROT_BLOCKED) {
+    // rotations blocked (Hentz thesis): no spin enters the kinematics, no torque is applied
+    k.wi = vec3{0.0, 0.0, 0.0};
+    k.wj = vec3{0.0, 0.0, 0.0};
+  }
+  const PairGeom g = pair_geometry(k);
+  LinkResult r;
+  r.n = g.n;
+  r.li = g.li;
+  r.lj = g.lj;
+  r.event = EV_NONE;
+  r.removed = 0;
+  r.w_frac = 0.0;
+  r.w_fric = 0.0;
+  r.Kr = 0.0;
+  r.Ktw = 0.0;
+
+  const double Kn = link_kn(p, s.S, s.D0);
+  const double Ks = p.rs * Kn;
+  const double delta = g.D - s.D0;
+  r.Kn = Kn;
+  r.Ks = Ks;
+  r.delta = delta;
+
+  // objective carry-over of the shear force, then the elastic trial increment; dt = 0 rebuilds
+  // the forces of the stored state exactly (setup of a continued or restarted run)
+  const double twist = 0.5 * dt * dot(g.n, k.wi + k.wj);
+  vec3 Fs = dt > 0.0 ? rotate_tangential(s.Fs, g.n, twist) - (Ks * dt) * g.vt : s.Fs;
+  double Fn = 0.0;
+  double e_norm = 0.0;    // elastic energy of the normal spring after the step
+
+  if (s.status == LINK_INTACT) {
+    const double Ft = p.T * s.S;
+    const double del_el = Ft / Kn;
+    const double del_r = del_el * (1.0 + p.zeta);
+    const double w_before = softening_dissipation(Kn, Ft, p.zeta, s.dmax);
+    double dm = s.dmax;
+    if (delta > dm) dm = delta;
+
+    if (delta > del_r) {
+      // tensile rupture: everything not yet dissipated of the link's fracture energy goes now,
+      // together with the shear (and moment) energy it still held
+      r.event = EV_BREAK_TENSION;
+      r.w_frac = 0.5 * Ft * del_r - w_before + spring_energy(s.Fs, Ks);
+      if (p.rotation == ROT_MTL) {
+        double kr = p.beta_r * Ks * k.Ri * k.Rj, ktw = p.beta_tw * Ks * k.Ri * k.Rj;
+        r.w_frac += spring_energy(s.Mr, kr) + (ktw > 0.0 ? 0.5 * s.Mt * s.Mt / ktw : 0.0);
+      }
+      s.dmax = dm;
+      s.Fs = vec3{0.0, 0.0, 0.0};
+      s.Mr = vec3{0.0, 0.0, 0.0};
+      s.Mt = 0.0;
+      if (p.remnant == REMNANT_ALL) {
+        s.status = LINK_REMNANT;    // crack-closure memory at D0
+      } else {
+        r.removed = 1;
+      }
+      r.F = vec3{0.0, 0.0, 0.0};
+      r.Ti = r.F;
+      r.Tj = r.F;
+      r.Fn = 0.0;
+      r.damage = 1.0;
+      r.e_el = 0.0;
+      if (r.removed) r.Kn = r.Ks = 0.0;
+      return r;
+    }
+
+    // normal force: full stiffness in compression (unilateral crack closure), secant in tension
+    double Ksec = Kn;
+    if (dm > del_el) Ksec = tension_envelope(Kn, Ft, p.zeta, dm) / dm;
+    if (delta <= 0.0) {
+      Fn = -Kn * delta;
+      e_norm = 0.5 * Kn * delta * delta;
+    } else {
+      Fn = -Ksec * delta;
+      e_norm = 0.5 * Ksec * delta * delta;
+    }
+    r.w_frac = softening_dissipation(Kn, Ft, p.zeta, dm) - w_before;
+    s.dmax = dm;
+    const double damage = 1.0 - Ksec / Kn;
+    r.damage = damage;
+
+    // modified Mohr-Coulomb strength with the current (possibly softened) normal force
+    const double C = p.coupling ? p.C0 * (1.0 - damage) : p.C0;
+    const double fs_max = C * s.S + Fn * p.tan_phi_i;
+    if (dot(Fs, Fs) > (fs_max > 0.0 ? fs_max * fs_max : 0.0)) {
+      r.event = EV_BREAK_SHEAR;
+      r.damage = 1.0;
+      double w_mom = 0.0;
+      if (p.rotation == ROT_MTL) {
+        double kr = p.beta_r * Ks * k.Ri * k.Rj, ktw = p.beta_tw * Ks * k.Ri * k.Rj;
+        w_mom = spring_energy(s.Mr, kr) + (ktw > 0.0 ? 0.5 * s.Mt * s.Mt / ktw : 0.0);
+      }
+      s.Mr = vec3{0.0, 0.0, 0.0};
+      s.Mt = 0.0;
+      if (Fn > 0.0 && p.remnant != REMNANT_NONE) {
+        // cohesion lost: the pair goes on as a compression-only frictional remnant at D0
+        s.status = LINK_REMNANT;
+        double e_trial = spring_energy(Fs, Ks);
+        cap_magnitude(Fs, Fn * p.tan_phi_c, Ks);
+        r.w_frac += e_trial - spring_energy(Fs, Ks) + w_mom;
+        s.Fs = Fs;
+        r.Fn = Fn;
+        r.F = Fn * g.n + Fs;
+        r.Ti = (-g.li) * cross(g.n, Fs);
+        r.Tj = (-g.lj) * cross(g.n, Fs);
+        if (p.rotation == ROT_BLOCKED) {
+          r.Ti = vec3{0.0, 0.0, 0.0};
+          r.Tj = r.Ti;
+        }
+        r.e_el = e_norm + spring_energy(Fs, Ks);
+        return r;
+      }
+      // broken in tension (or no remnant wanted): normal force set to zero, the pair is dropped
+      r.w_frac += e_norm + spring_energy(Fs, Ks) + w_mom;
+      r.removed = 1;
+      s.Fs = vec3{0.0, 0.0, 0.0};
+      r.F = vec3{0.0, 0.0, 0.0};
+      r.Ti = r.F;
+      r.Tj = r.F;
+      r.Fn = 0.0;
+      r.e_el = 0.0;
+      r.Kn = r.Ks = 0.0;
+      return r;
+    }
+    s.Fs = Fs;
+    r.Fn = Fn;
+    r.F = Fn * g.n + Fs;
+    r.Ti = (-g.li) * cross(g.n, Fs);
+    r.Tj = (-g.lj) * cross(g.n, Fs);
+    r.e_el = e_norm + spring_energy(Fs, Ks);
+
+    if (p.rotation == ROT_MTL) {
+      // rolling and twisting springs, elastic-perfectly plastic (physics.md section 2)
+      const double kr = p.beta_r * Ks * k.Ri * k.Rj;
+      const double ktw = p.beta_tw * Ks * k.Ri * k.Rj;
+      const double rmin = dmin(k.Ri, k.Rj);
+      const double afn = Fn > 0.0 ? Fn : -Fn;
+      vec3 Mr = dt > 0.0 ? rotate_tangential(s.Mr, g.n, twist) - (kr * dt) * tangential_part(g.wrel, g.n)
+                         : s.Mr;
+      r.w_fric += cap_magnitude(Mr, p.eta_r * rmin * afn, kr);
+      double Mt = s.Mt - ktw * dt * dot(g.wrel, g.n);
+      double mt_max = p.eta_tw * rmin * afn;
+      if (Mt > mt_max || Mt < -mt_max) {
+        double mc = Mt > 0.0 ? mt_max : -mt_max;
+        if (ktw > 0.0) r.w_fric += mt_max * (fabs(Mt) - mt_max) / ktw;
+        Mt = mc;
+      }
+      s.Mr = Mr;
+      s.Mt = Mt;
+      vec3 M = Mr + Mt * g.n;
+      r.Tj = r.Tj + M;
+      r.Ti = r.Ti - M;
+      r.Kr = kr;
+      r.Ktw = ktw;
+      r.e_el += spring_energy(Mr, kr) + (ktw > 0.0 ? 0.5 * Mt * Mt / ktw : 0.0);
+    }
+    if (p.rotation == ROT_BLOCKED) {
+      r.Ti = vec3{0.0, 0.0, 0.0};
+      r.Tj = r.Ti;
+    }
+    return r;
+  }
+
+  // frictional remnant of a broken link: compression-only at D0, Coulomb friction phi_c
+  r.damage = 1.0;
+  const double open_limit = p.remnant == REMNANT_ALL ? (p.remnant_open - 1.0) * s.D0 : 0.0;
+  if (delta >= open_limit && (p.remnant != REMNANT_ALL || delta > open_limit)) {
+    r.event = EV_REMNANT_SEPARATED;
+    r.removed = 1;
+    r.w_fric = spring_energy(s.Fs, Ks);
+    s.Fs = vec3{0.0, 0.0, 0.0};
+    r.F = s.Fs;
+    r.Ti = r.F;
+    r.Tj = r.F;
+    r.Fn = 0.0;
+    r.e_el = 0.0;
+    r.Kn = r.Ks = 0.0;
+    return r;
+  }
+  if (delta >= 0.0) {
+    // open crack kept in memory (REMNANT_ALL): no force until it closes again
+    r.w_fric = spring_energy(s.Fs, Ks);
+    s.Fs = vec3{0.0, 0.0, 0.0};
+    r.F = s.Fs;
+    r.Ti = r.F;
+    r.Tj = r.F;
+    r.Fn = 0.0;
+    r.e_el = 0.0;
+    return r;
+  }
+  Fn = -Kn * delta;
+  r.w_fric = cap_magnitude(Fs, Fn * p.tan_phi_c, Ks);
+  s.Fs = Fs;
+  r.Fn = Fn;
+  r.F = Fn * g.n + Fs;
+  r.Ti = (-g.li) * cross(g.n, Fs);
+  r.Tj = (-g.lj) * cross(g.n, Fs);
+  if (p.rotation == ROT_BLOCKED) {
+    r.Ti = vec3{0.0, 0.0, 0.0};
+    r.Tj = r.Ti;
+  }
+  r.e_el = 0.5 * Kn * delta * delta + spring_energy(Fs, Ks);
+  return r;
+}
+
+}    // namespace demc
+#endif

@@ -1,0 +1,78 @@
+// Kinematics of a pair of rigid spheres and the objective update of a stored tangential vector.
+// Shared by every link and contact law (physics.md sections 1 and 4).
+#ifndef DEMC_KINEMATICS_H
+#define DEMC_KINEMATICS_H
+
+#include "demc/hd.h"
+
+namespace demc {
+
+// State of the two DEs of an interaction. By convention i is the DE with the lower atom ID, so
+// that the two MPI ranks owning a cross-boundary link do bit-identical arithmetic.
+struct PairKin {
+  vec3 d;         // x_j - x_i (closest image) [m]
+  vec3 vi, vj;    // translational velocities [m/s]
+  vec3 wi, wj;    // angular velocities [rad/s]
+  double Ri, Rj;  // radii [m]
+};
+
+struct PairGeom {
+  vec3 n;          // unit normal from i to j
+  double D;        // centre distance
+  double li, lj;   // lever arms: contact point at li from i and lj from j along the branch
+  double vn;       // normal relative velocity (> 0: separating)
+  vec3 vt;         // tangential relative velocity of the contact point (j relative to i)
+  vec3 wrel;       // w_j - w_i
+};
+
+DEMC_HD PairGeom pair_geometry(const PairKin &k)
+{
+  PairGeom g;
+  g.D = norm(k.d);
+  g.n = (1.0 / g.D) * k.d;
+  // the gap is split in proportion to the radii (physics.md section 1)
+  g.li = k.Ri * g.D / (k.Ri + k.Rj);
+  g.lj = k.Rj * g.D / (k.Ri + k.Rj);
+  vec3 vr = (k.vj + cross(k.wj, (-g.lj) * g.n)) - (k.vi + cross(k.wi, g.li * g.n));
+  g.vn = dot(vr, g.n);
+  g.vt = vr - g.vn * g.n;
+  g.wrel = k.wj - k.wi;
+  return g;
+}
+
+// Carry a vector stored in the old tangent plane into the plane normal to n: project out the
+// normal part, turn it by 'twist' radians about n (rigid spin of the pair about the normal),
+// and keep its magnitude, so that a rigid-body motion of the pair changes neither |F_s| nor
+// the energy it stores (physics.md section 4, step 1).
+DEMC_HD vec3 rotate_tangential(vec3 f, vec3 n, double twist)
+{
+  double mag2 = dot(f, f);
+  if (mag2 == 0.0) return f;
+  vec3 ft = f - dot(f, n) * n;
+  ft = ft + twist * cross(n, ft);
+  double t2 = dot(ft, ft);
+  if (t2 == 0.0) return vec3{0.0, 0.0, 0.0};
+  return sqrt(mag2 / t2) * ft;
+}
+
+// Same for a vector kept along n (a twisting moment stored as a scalar needs no rotation) and for
+// a general vector split into its normal and tangential parts.
+DEMC_HD vec3 tangential_part(vec3 f, vec3 n) { return f - dot(f, n) * n; }
+
+// Coulomb (or plastic moment) cap: |f| <= fmax. Returns the energy dissipated by the return to
+// the cap: the capped force times the plastic slip (|f_trial| - fmax)/k of a spring of
+// stiffness k (in steady sliding exactly the work the drive puts in).
+DEMC_HD double cap_magnitude(vec3 &f, double fmax, double k)
+{
+  double m2 = dot(f, f);
+  if (fmax < 0.0) fmax = 0.0;
+  if (m2 <= fmax * fmax) return 0.0;
+  double m = sqrt(m2);
+  f = (fmax / m) * f;
+  return k > 0.0 ? fmax * (m - fmax) / k : 0.0;
+}
+
+DEMC_HD double spring_energy(vec3 f, double k) { return k > 0.0 ? 0.5 * dot(f, f) / k : 0.0; }
+
+}    // namespace demc
+#endif

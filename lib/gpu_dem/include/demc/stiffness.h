@@ -1,0 +1,36 @@
+// Per-DE stiffness sums and the critical time step of the seed (section 4.4; physics.md section 8).
+#ifndef DEMC_STIFFNESS_H
+#define DEMC_STIFFNESS_H
+
+#include "demc/hd.h"
+
+namespace demc {
+
+// Adds one interaction's diagonal translational and rotational stiffness to a DE's sums
+// kt[3], kr[3]. l is this DE's lever arm; Kroll/Ktw are the MTL springs (0 without MTL).
+DEMC_HD void add_stiffness(double *kt, double *kr, vec3 n, double Kn, double Ks, double l,
+                           double Kroll, double Ktw)
+{
+  const double nn[3] = {n.x * n.x, n.y * n.y, n.z * n.z};
+  for (int w = 0; w < 3; w++) {
+    kt[w] += (Kn - Ks) * nn[w] + Ks;
+    kr[w] += (Ks * l * l + Kroll) * (1.0 - nn[w]) + Ktw * nn[w];
+  }
+}
+
+// Critical time of one DE: min over the 6 DOF of sqrt(mass/stiffness). DOF with no stiffness
+// impose no limit (returns a huge value when the DE is free). A negative or NaN stiffness
+// returns -1 so the caller can stop with an error.
+DEMC_HD double critical_time(double m, double I, const double *kt, const double *kr)
+{
+  double tc = 1.0e300;
+  for (int w = 0; w < 3; w++) {
+    if (!(kt[w] >= 0.0) || !(kr[w] >= 0.0)) return -1.0;
+    if (kt[w] > 0.0) tc = dmin(tc, sqrt(m / kt[w]));
+    if (kr[w] > 0.0) tc = dmin(tc, sqrt(I / kr[w]));
+  }
+  return tc;
+}
+
+}    // namespace demc
+#endif

@@ -1,0 +1,244 @@
+/* ----------------------------------------------------------------------
+   DEMCONCRETE package for LAMMPS: discrete element model of concrete.
+------------------------------------------------------------------------- */
+
+#include "fix_dem_timestep.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "output.h"
+#include "pair.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+FixDEMTimestep::FixDEMTimestep(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), kt(nullptr), kr(nullptr), nmax_arrays(0), tc_last(0.0), tc_atom(0),
+    started(0)
+{
+  // defaults: physics.md section 8 (s = 0.8 without the sqrt(2) of the two-mass estimate,
+  // growth limited to 5 % per step as in YADE's stepper)
+  safety = 0.8;
+  growth = 1.05;
+  dtmax = 0.0;
+  dtmin = 0.0;
+
+  int iarg = 3;
+  while (iarg < narg) {
+    if (iarg + 2 > narg) error->all(FLERR, "Fix dem/timestep: keyword {} needs a value", arg[iarg]);
+    double val = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (strcmp(arg[iarg], "safety") == 0) {
+      if (!(val > 0.0 && val <= 1.0))
+        error->all(FLERR, "Fix dem/timestep: safety must be in (0, 1], got {}", arg[iarg + 1]);
+      safety = val;
+    } else if (strcmp(arg[iarg], "growth") == 0) {
+      if (!(val >= 1.0))
+        error->all(FLERR, "Fix dem/timestep: growth must be >= 1, got {}", arg[iarg + 1]);
+      growth = val;
+    } else if (strcmp(arg[iarg], "max") == 0) {
+      if (!(val > 0.0)) error->all(FLERR, "Fix dem/timestep: max must be > 0, got {}", arg[iarg + 1]);
+      dtmax = val;
+    } else if (strcmp(arg[iarg], "min") == 0) {
+      if (!(val > 0.0)) error->all(FLERR, "Fix dem/timestep: min must be > 0, got {}", arg[iarg + 1]);
+      dtmin = val;
+    } else {
+      error->all(FLERR, "Fix dem/timestep: unknown keyword {}", arg[iarg]);
+    }
+    iarg += 2;
+  }
+  if (dtmax > 0.0 && dtmin > dtmax)
+    error->all(FLERR, "Fix dem/timestep: min {} exceeds max {}", dtmin, dtmax);
+
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 3;
+  global_freq = 1;
+  extscalar = 0;
+  extvector = 0;
+  comm_reverse = 6;
+  time_depend = 1;
+  restart_global = 1;
+
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+}
+
+FixDEMTimestep::~FixDEMTimestep()
+{
+  atom->delete_callback(id, Atom::GROW);
+  memory->destroy(kt);
+  memory->destroy(kr);
+}
+
+int FixDEMTimestep::setmask()
+{
+  return PRE_FORCE | END_OF_STEP;
+}
+
+void FixDEMTimestep::init()
+{
+  if (!atom->rmass_flag || !atom->radius_flag)
+    error->all(FLERR, "Fix dem/timestep requires per-DE mass and radius (atom style bpm/sphere)");
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "Fix dem/timestep does not support run style respa");
+  auto dtfixes = modify->get_fix_by_style("^dt/reset");
+  if (!dtfixes.empty())
+    error->all(FLERR, "Fix dem/timestep cannot be combined with fix dt/reset {}", dtfixes[0]->id);
+  if (modify->get_fix_by_style("^dem/timestep").size() > 1)
+    error->all(FLERR, "Only one fix dem/timestep may be defined");
+}
+
+void FixDEMTimestep::grow_arrays(int nmax)
+{
+  memory->grow(kt, nmax, 3, "dem/timestep:kt");
+  memory->grow(kr, nmax, 3, "dem/timestep:kr");
+  nmax_arrays = nmax;
+}
+
+void FixDEMTimestep::clear()
+{
+  int n = atom->nlocal + atom->nghost;
+  if (n > nmax_arrays) grow_arrays(atom->nmax);
+  for (int i = 0; i < n; i++)
+    for (int w = 0; w < 3; w++) kt[i][w] = kr[i][w] = 0.0;
+}
+
+void FixDEMTimestep::setup_pre_force(int)
+{
+  clear();
+}
+
+void FixDEMTimestep::pre_force(int)
+{
+  clear();
+}
+
+void FixDEMTimestep::setup(int)
+{
+  // a continued run (next run command, or after read_restart) limits the change of the step
+  // exactly as an uninterrupted run would
+  reset_dt(!started);
+  started = 1;
+}
+
+void FixDEMTimestep::end_of_step()
+{
+  reset_dt(false);
+}
+
+void FixDEMTimestep::reset_dt(bool first)
+{
+  // contact styles with newton_pair on add to ghosts: bring those sums home
+  if (force->newton_pair) comm->reverse_comm(this);
+
+  double *rmass = atom->rmass;
+  double *radius = atom->radius;
+  int *mask = atom->mask;
+  tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  double tc = 1.0e300;
+  tagint who = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double m = rmass[i];
+    const double inertia = 0.4 * m * radius[i] * radius[i];
+    const double t = demc::critical_time(m, inertia, kt[i], kr[i]);
+    if (t < 0.0)
+      error->one(FLERR,
+                 "Fix dem/timestep: DE {} has a negative or NaN stiffness sum (translation {} {} "
+                 "{}, rotation {} {} {}); check the link and contact coefficients",
+                 tag[i], kt[i][0], kt[i][1], kt[i][2], kr[i][0], kr[i][1], kr[i][2]);
+    if (t < tc) {
+      tc = t;
+      who = tag[i];
+    }
+  }
+  double tcall;
+  MPI_Allreduce(&tc, &tcall, 1, MPI_DOUBLE, MPI_MIN, world);
+  bigint mine = (tc == tcall) ? (bigint) who : 0, whoall;
+  MPI_Allreduce(&mine, &whoall, 1, MPI_LMP_BIGINT, MPI_MAX, world);
+  tc_last = tcall;
+  tc_atom = (tagint) whoall;
+
+  // no interaction anywhere (free flight): keep the current step
+  if (tcall >= 1.0e299) return;
+
+  double dt = safety * tcall;
+  if (!first) dt = std::fmin(dt, growth * update->dt);
+  if (dtmax > 0.0) dt = std::fmin(dt, dtmax);
+  if (dtmin > 0.0 && dt < dtmin)
+    error->all(FLERR,
+               "Fix dem/timestep: the stable time step {} s (set by DE {}) fell below min {} s",
+               dt, tc_atom, dtmin);
+  if (dt == update->dt) return;
+
+  // same sequence as fix dt/reset, so every time-dependent part of LAMMPS sees the new step
+  update->update_time();
+  update->dt = dt;
+  update->dt_default = 0;
+  if (force->pair) force->pair->reset_dt();
+  for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
+  output->reset_dt();
+}
+
+double FixDEMTimestep::compute_scalar()
+{
+  return update->dt;
+}
+
+// 1: dt, 2: critical time T_c, 3: ID of the DE that sets T_c
+double FixDEMTimestep::compute_vector(int n)
+{
+  if (n == 0) return update->dt;
+  if (n == 1) return tc_last;
+  return (double) tc_atom;
+}
+
+int FixDEMTimestep::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    for (int w = 0; w < 3; w++) buf[m++] = kt[i][w];
+    for (int w = 0; w < 3; w++) buf[m++] = kr[i][w];
+  }
+  return m;
+}
+
+void FixDEMTimestep::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int ii = 0; ii < n; ii++) {
+    int j = list[ii];
+    for (int w = 0; w < 3; w++) kt[j][w] += buf[m++];
+    for (int w = 0; w < 3; w++) kr[j][w] += buf[m++];
+  }
+}
+
+double FixDEMTimestep::memory_usage()
+{
+  return 6.0 * sizeof(double) * nmax_arrays;
+}
+
+void FixDEMTimestep::write_restart(FILE *fp)
+{
+  if (comm->me == 0) {
+    double list[1] = {(double) started};
+    int size = sizeof(list);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), 1, fp);
+  }
+}
+
+void FixDEMTimestep::restart(char *buf)
+{
+  auto list = (double *) buf;
+  started = static_cast<int>(list[0]);
+}

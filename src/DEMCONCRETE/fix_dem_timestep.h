@@ -1,0 +1,63 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   DEMCONCRETE package for LAMMPS: discrete element model of concrete.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(dem/timestep,FixDEMTimestep);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_DEM_TIMESTEP_H
+#define LMP_FIX_DEM_TIMESTEP_H
+
+#include "demc/stiffness.h"
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+// Adaptive time step of the seed (section 4.4): every link and contact adds its stiffness to
+// per-DE sums during the force computation; at the end of the step
+// dt = s * min_DE,DOF sqrt(m/K), sqrt(I/K_rot).
+class FixDEMTimestep : public Fix {
+ public:
+  FixDEMTimestep(class LAMMPS *, int, char **);
+  ~FixDEMTimestep() override;
+  int setmask() override;
+  void init() override;
+  void setup_pre_force(int) override;
+  void pre_force(int) override;
+  void setup(int) override;
+  void end_of_step() override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+  void grow_arrays(int) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+  // called by the link and contact styles for each DE of an interaction; i may be a ghost
+  // only when the caller's forces are reverse-communicated (newton_pair on)
+  void add(int i, const demc::vec3 &n, double Kn, double Ks, double l, double Kroll, double Ktw)
+  {
+    demc::add_stiffness(kt[i], kr[i], n, Kn, Ks, l, Kroll, Ktw);
+  }
+
+ private:
+  double safety, growth, dtmax, dtmin;
+  double **kt, **kr;    // per-DE diagonal translational / rotational stiffness sums
+  int nmax_arrays;
+  double tc_last;       // critical time of the last evaluation
+  tagint tc_atom;       // DE that set it
+  int started;          // 1 once a run has used this fix: later setups keep the growth cap
+
+  void clear();
+  void reset_dt(bool first);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

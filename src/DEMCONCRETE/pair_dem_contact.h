@@ -1,0 +1,54 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   DEMCONCRETE package for LAMMPS: discrete element model of concrete.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(dem/contact,PairDEMContact);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_DEM_CONTACT_H
+#define LMP_PAIR_DEM_CONTACT_H
+
+#include "demc/contact.h"
+#include "pair_gran_hooke_history.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+// Frictional contacts between touching, unlinked DEs (physics.md section 5). Reuses the
+// granular pair machinery (size neighbor list, tag-keyed shear history that migrates and is
+// restarted by FixNeighHistory); the law is demc::contact_step, shared with the CUDA kernels.
+class PairDEMContact : public PairGranHookeHistory {
+ public:
+  PairDEMContact(class LAMMPS *);
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override {}
+  void read_restart_settings(FILE *) override {}
+  void *extract(const char *, int &) override;
+
+  double contacts_local() const { return ncontact_local; }
+  double contact_elastic_energy() const { return e_el_local; }
+
+ protected:
+  std::vector<demc::ContactParams> params;    // (ntypes+1)^2, symmetric
+  int acc_index;
+  class FixDEMTimestep *fix_dt;
+  double ncontact_local, e_el_local;
+
+  int ntp1;    // ntypes + 1
+  demc::ContactParams &param(int i, int j) { return params[i * ntp1 + j]; }
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,55 @@
+# DEMCONCRETE tests. Labels: unit (GoogleTest), lammps (input scripts through the library or lmp),
+# mpi (same inputs on 1, 2 and 4 ranks), python (pytest of the demconcrete package),
+# gpu (CUDA device tests; skipped where no device is visible).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/laws/CMakeLists.txt)
+  add_subdirectory(laws)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/specimen/CMakeLists.txt AND TARGET dem_specimen_lib)
+  add_subdirectory(specimen)
+endif()
+
+if(DEM_ENABLE_CUDA)
+  add_subdirectory(gpu)
+else()
+  # visible in every report: GPU tests were not built in this configuration
+  add_test(NAME gpu_tests_not_built COMMAND ${CMAKE_COMMAND} -E echo "CUDA not compiled in: GPU tests skipped")
+  set_tests_properties(gpu_tests_not_built PROPERTIES LABELS gpu SKIP_REGULAR_EXPRESSION "GPU tests skipped")
+endif()
+
+# pytest-driven tests: one ctest per file
+if(BUILD_MPI)
+  set(DEM_MPIEXEC "${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe")
+else()
+  set(DEM_MPIEXEC "")
+endif()
+set(DEM_TEST_ENV
+  "PYTHONPATH=${DEM_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/pyhelpers"
+  "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}:$ENV{LD_LIBRARY_PATH}"
+  "DEMC_LMP=$<TARGET_FILE:lmp>"
+  "DEMC_EXAMPLES=${PROJECT_SOURCE_DIR}/examples"
+  "DEMC_MPIEXEC=${DEM_MPIEXEC}"
+  "DEMC_BUILD=${CMAKE_BINARY_DIR}"
+  "OMP_NUM_THREADS=1")
+function(dem_add_pytests dir label)
+  file(GLOB _files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/test_*.py)
+  foreach(_f ${_files})
+    get_filename_component(_n ${_f} NAME_WE)
+    add_test(NAME ${label}_${_n}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${_f}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(${label}_${_n} PROPERTIES LABELS ${label} ENVIRONMENT "${DEM_TEST_ENV}"
+                         TIMEOUT 1200)
+  endforeach()
+endfunction()
+dem_add_pytests(lammps lammps)
+if(BUILD_MPI)
+  dem_add_pytests(mpi mpi)
+else()
+  add_test(NAME mpi_tests_need_mpi COMMAND ${CMAKE_COMMAND} -E echo "serial build: MPI tests skipped")
+  set_tests_properties(mpi_tests_need_mpi PROPERTIES LABELS mpi SKIP_REGULAR_EXPRESSION "MPI tests skipped")
+endif()
+dem_add_pytests(python python)

@@ -1,0 +1,21 @@
+"""Restart on 2 and 4 MPI ranks: the continued run repeats the uninterrupted run on the same
+number of ranks to the digits LAMMPS prints by default (8 significant digits). It is not always
+bit for bit: read_restart hands each rank its DEs in file order, so the order of force
+summation differs from the uninterrupted run (measured: ~1e-9 relative after 500 steps of
+cracking on 4 ranks; on 1 rank the test in lammps/ asserts exact equality)."""
+import numpy as np
+import pytest
+from restart_case import split_vs_whole
+
+
+@pytest.mark.parametrize("nprocs", [2, 4])
+def test_restart_on_ranks(tmp_path, nprocs):
+    (names, whole), (_, second) = split_vs_whole(str(tmp_path), nprocs)
+    rows = {int(r[0]): r for r in whole}
+    for r in second:
+        ref = rows[int(r[0])]
+        assert np.allclose(r, ref, rtol=1e-8, atol=1e-15), f"step {int(r[0])} differs on {nprocs} ranks"
+        # discrete outcomes are identical
+        for col in ("c_links[1]", "c_links[2]", "c_links[4]", "c_links[5]"):
+            k = names.index(col)
+            assert r[k] == ref[k]

@@ -1,0 +1,78 @@
+"""Helpers shared by the LAMMPS-level, MPI and Python tests (paths come from ctest's
+environment: DEMC_LMP, DEMC_EXAMPLES, DEMC_MPIEXEC)."""
+import os
+import re
+import subprocess
+
+import numpy as np
+from lammps import lammps
+
+LMP = os.environ.get("DEMC_LMP", "lmp")
+EXAMPLES = os.environ.get("DEMC_EXAMPLES", os.path.join(os.path.dirname(__file__), "..", "..", "examples"))
+MPIEXEC = os.environ.get("DEMC_MPIEXEC", "mpirun --allow-run-as-root --oversubscribe").split()
+
+
+def new_lammps():
+    """A LAMMPS instance that writes no log and no screen output."""
+    return lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+
+
+def commands(lmp, text):
+    for line in text.strip().splitlines():
+        line = line.strip()
+        if line and not line.startswith("#"):
+            lmp.command(line)
+
+
+def run_lmp(infile, cwd, nprocs=1, variables=None, log="log.lammps", timeout=900):
+    """Run lmp on an input file (optionally with MPI); return the log text."""
+    cmd = [] if nprocs == 1 else MPIEXEC + ["-np", str(nprocs)]
+    cmd += [LMP, "-in", infile, "-log", log, "-screen", "none", "-nocite"]
+    for k, v in (variables or {}).items():
+        cmd += ["-var", k, str(v)]
+    p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout)
+    text = open(os.path.join(cwd, log)).read() if os.path.exists(os.path.join(cwd, log)) else ""
+    if p.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed ({p.returncode}):\n{p.stdout[-3000:]}\n{p.stderr[-3000:]}\n{text[-3000:]}")
+    return text
+
+
+def thermo_tables(log):
+    """All thermo tables of a LAMMPS log, each as (column names, 2-D array)."""
+    tables, lines = [], log.splitlines()
+    i = 0
+    while i < len(lines):
+        if lines[i].split()[:1] == ["Step"]:
+            names = lines[i].split()
+            rows = []
+            i += 1
+            while i < len(lines) and not lines[i].startswith("Loop time"):
+                parts = lines[i].split()
+                if len(parts) == len(names):
+                    try:
+                        rows.append([float(x) for x in parts])
+                    except ValueError:
+                        pass
+                i += 1
+            tables.append((names, np.array(rows)))
+        i += 1
+    return tables
+
+
+def read_local_dump(path):
+    """Rows of a 'dump local' file (all snapshots) as a 2-D array."""
+    rows, skip = [], 0
+    with open(path) as f:
+        for line in f:
+            if line.startswith("ITEM: ENTRIES"):
+                skip = 0
+                continue
+            if line.startswith("ITEM:"):
+                skip = 1
+                continue
+            if skip:
+                continue
+            parts = line.split()
+            if parts:
+                rows.append([float(x) for x in parts])
+    return np.array(rows).reshape(-1, len(rows[0]) if rows else 0)
