@@ -556,7 +556,9 @@ double BondDEMConcrete::single(int type, double /*rsq*/, int i, int j, double &f
   load_state(h, st);
   if (st.D0 < EPSILON) return 0.0;
   const demc::ConcreteParams &p = params[type];
-  const demc::PairKin kin = gather_kin(atom->x, atom->v, atom->omega, atom->radius, i, j);
+  demc::PairKin kin = gather_kin(atom->x, atom->v, atom->omega, atom->radius, i, j);
+  // compute bond/local may hand over any image of the partner
+  domain->minimum_image(kin.d.x, kin.d.y, kin.d.z);
   const demc::LinkResult r = demc::concrete_link_step(p, kin, st, 0.0);
   svector[0] = st.D0;
   svector[1] = st.S;

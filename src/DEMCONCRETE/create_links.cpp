@@ -34,6 +34,8 @@ void CreateLinks::command(int narg, char **arg)
   if (!atom->molecular || atom->bond_per_atom == 0)
     error->all(FLERR, "create_links needs an atom style with bonds (atom_style bpm/sphere)");
   if (!atom->radius_flag) error->all(FLERR, "create_links needs per-DE radii (atom_style bpm/sphere)");
+  // both DEs of a link must record it (initial link counts, breakage seen by both owners)
+  if (force->newton_bond) error->all(FLERR, "create_links requires newton bond off: use 'newton on off'");
   if (narg < 4)
     error->all(FLERR, "create_links: usage create_links group1 group2 gamma G link I J btype ...");
 

@@ -15,16 +15,19 @@ namespace LAMMPS_NS {
 namespace DEMC {
 
   // columns of the per-DE accumulator array (a fix property/atom, so it migrates with the DE
-  // and is written to restart files). Energies and counts of a pair are split half and half.
+  // and is written to restart files). Energies and counts of a pair computed on both owners
+  // (links; contacts with newton_pair off) are split half and half; a contact computed once
+  // (newton_pair on) books its share on the DE that owns the pair in the neighbour list.
   enum AtomAcc {
     ACC_NLINK0 = 0,    // links the DE had when links were created
     ACC_WFRAC,         // energy dissipated by softening and breakage [J]
     ACC_WFRIC,         // energy dissipated by friction and plastic moments [J]
-    ACC_WDAMP,         // energy dissipated by damping [J]
+    ACC_WDAMP,         // energy dissipated by local (Cundall) damping, fix dem/damping [J]
     ACC_NBREAK_T,      // links broken in tension (halves)
     ACC_NBREAK_S,      // links broken in shear (halves)
     ACC_NSEP,          // remnants that separated (halves)
     ACC_WPLAST,        // plastic work in steel links [J]
+    ACC_WVISC,         // energy dissipated by viscous contact damping [J]
     ACC_N
   };
 

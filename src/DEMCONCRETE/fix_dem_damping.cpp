@@ -112,12 +112,14 @@ void FixDEMDamping::post_force(int)
   }
 }
 
-// energy dissipated by this damping so far (all DEs, all ranks) [J]
+// energy dissipated by local damping so far by the DEs of this fix's group [J]
 double FixDEMDamping::compute_scalar()
 {
   double **acc = DEMC::atom_acc(lmp, acc_index);
+  int *mask = atom->mask;
   double s = 0.0, all;
-  for (int i = 0; i < atom->nlocal; i++) s += acc[i][DEMC::ACC_WDAMP];
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit) s += acc[i][DEMC::ACC_WDAMP];
   MPI_Allreduce(&s, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return all;
 }

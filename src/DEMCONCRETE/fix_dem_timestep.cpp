@@ -33,6 +33,9 @@ FixDEMTimestep::FixDEMTimestep(LAMMPS *lmp, int narg, char **arg) :
 
   int iarg = 3;
   while (iarg < narg) {
+    if (strcmp(arg[iarg], "safety") != 0 && strcmp(arg[iarg], "growth") != 0 &&
+        strcmp(arg[iarg], "max") != 0 && strcmp(arg[iarg], "min") != 0)
+      error->all(FLERR, "Fix dem/timestep: unknown keyword {}", arg[iarg]);
     if (iarg + 2 > narg) error->all(FLERR, "Fix dem/timestep: keyword {} needs a value", arg[iarg]);
     double val = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     if (strcmp(arg[iarg], "safety") == 0) {
@@ -136,8 +139,8 @@ void FixDEMTimestep::end_of_step()
 
 void FixDEMTimestep::reset_dt(bool first)
 {
-  // contact styles with newton_pair on add to ghosts: bring those sums home
-  if (force->newton_pair) comm->reverse_comm(this);
+  // styles whose forces are reverse-communicated (newton on) add to ghosts: bring the sums home
+  if (force->newton) comm->reverse_comm(this);
 
   double *rmass = atom->rmass;
   double *radius = atom->radius;

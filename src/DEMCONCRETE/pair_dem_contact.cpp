@@ -229,10 +229,10 @@ void PairDEMContact::compute(int eflag, int vflag)
         // newton on: this pair is computed once, by the owner of i; off: by both owners
         if (newton_pair) {
           acc[i][ACC_WFRIC] += r.w_fric;
-          acc[i][ACC_WDAMP] += r.w_damp;
+          acc[i][ACC_WVISC] += r.w_damp;
         } else {
           tally_pair(acc, ACC_WFRIC, a, b, nlocal, r.w_fric);
-          tally_pair(acc, ACC_WDAMP, a, b, nlocal, r.w_damp);
+          tally_pair(acc, ACC_WVISC, a, b, nlocal, r.w_damp);
         }
       }
       if (!r.touching) continue;

@@ -75,7 +75,7 @@ create_box 1 b bond/types 1 extra/bond/per/atom 2 extra/special/per/atom 2
 create_atoms 1 single 0 0 0
 create_atoms 1 single 0.01 0 0
 special_bonds lj 0 1 1 coul 1 1 1
-""" + PAIR + "\n" + BOND + "\ncreate_links all all gamma 1.3 link * * 1", "require Newton bond off"),
+""" + PAIR + "\n" + BOND + "\ncreate_links all all gamma 1.3 link * * 1", "create_links requires newton bond off"),
     # missing special_bonds settings
     (BASE + "special_bonds lj 1 1 1 coul 1 1 1\n" + PAIR + "\n" + BOND + "\ncreate_links all all gamma 1.3 link * * 1",
      "use special_bonds lj 0 1 1 coul 1 1 1"),

@@ -170,12 +170,8 @@ DEMC_HD LinkResult concrete_link_step(const ConcreteParams &p, PairKin k, LinkSt
       } else {
         r.removed = 1;
       }
-      r.F = vec3{0.0, 0.0, 0.0};
-      r.Ti = r.F;
-      r.Tj = r.F;
-      r.Fn = 0.0;
+      set_no_force(r);
       r.damage = 1.0;
-      r.e_el = 0.0;
       if (r.removed) r.Kn = r.Ks = 0.0;
       return r;
     }
@@ -215,14 +211,7 @@ DEMC_HD LinkResult concrete_link_step(const ConcreteParams &p, PairKin k, LinkSt
         cap_magnitude(Fs, Fn * p.tan_phi_c, Ks);
         r.w_frac += e_trial - spring_energy(Fs, Ks) + w_mom;
         s.Fs = Fs;
-        r.Fn = Fn;
-        r.F = Fn * g.n + Fs;
-        r.Ti = (-g.li) * cross(g.n, Fs);
-        r.Tj = (-g.lj) * cross(g.n, Fs);
-        if (p.rotation == ROT_BLOCKED) {
-          r.Ti = vec3{0.0, 0.0, 0.0};
-          r.Tj = r.Ti;
-        }
+        set_pair_forces(r, g, Fn, Fs, p.rotation == ROT_BLOCKED);
         r.e_el = e_norm + spring_energy(Fs, Ks);
         return r;
       }
@@ -230,19 +219,12 @@ DEMC_HD LinkResult concrete_link_step(const ConcreteParams &p, PairKin k, LinkSt
       r.w_frac += e_norm + spring_energy(Fs, Ks) + w_mom;
       r.removed = 1;
       s.Fs = vec3{0.0, 0.0, 0.0};
-      r.F = vec3{0.0, 0.0, 0.0};
-      r.Ti = r.F;
-      r.Tj = r.F;
-      r.Fn = 0.0;
-      r.e_el = 0.0;
+      set_no_force(r);
       r.Kn = r.Ks = 0.0;
       return r;
     }
     s.Fs = Fs;
-    r.Fn = Fn;
-    r.F = Fn * g.n + Fs;
-    r.Ti = (-g.li) * cross(g.n, Fs);
-    r.Tj = (-g.lj) * cross(g.n, Fs);
+    set_pair_forces(r, g, Fn, Fs, p.rotation == ROT_BLOCKED);
     r.e_el = e_norm + spring_energy(Fs, Ks);
 
     if (p.rotation == ROT_MTL) {
@@ -270,10 +252,6 @@ DEMC_HD LinkResult concrete_link_step(const ConcreteParams &p, PairKin k, LinkSt
       r.Ktw = ktw;
       r.e_el += spring_energy(Mr, kr) + (ktw > 0.0 ? 0.5 * Mt * Mt / ktw : 0.0);
     }
-    if (p.rotation == ROT_BLOCKED) {
-      r.Ti = vec3{0.0, 0.0, 0.0};
-      r.Tj = r.Ti;
-    }
     return r;
   }
 
@@ -285,11 +263,7 @@ DEMC_HD LinkResult concrete_link_step(const ConcreteParams &p, PairKin k, LinkSt
     r.removed = 1;
     r.w_fric = spring_energy(s.Fs, Ks);
     s.Fs = vec3{0.0, 0.0, 0.0};
-    r.F = s.Fs;
-    r.Ti = r.F;
-    r.Tj = r.F;
-    r.Fn = 0.0;
-    r.e_el = 0.0;
+    set_no_force(r);
     r.Kn = r.Ks = 0.0;
     return r;
   }
@@ -297,24 +271,13 @@ DEMC_HD LinkResult concrete_link_step(const ConcreteParams &p, PairKin k, LinkSt
     // open crack kept in memory (REMNANT_ALL): no force until it closes again
     r.w_fric = spring_energy(s.Fs, Ks);
     s.Fs = vec3{0.0, 0.0, 0.0};
-    r.F = s.Fs;
-    r.Ti = r.F;
-    r.Tj = r.F;
-    r.Fn = 0.0;
-    r.e_el = 0.0;
+    set_no_force(r);
     return r;
   }
   Fn = -Kn * delta;
   r.w_fric = cap_magnitude(Fs, Fn * p.tan_phi_c, Ks);
   s.Fs = Fs;
-  r.Fn = Fn;
-  r.F = Fn * g.n + Fs;
-  r.Ti = (-g.li) * cross(g.n, Fs);
-  r.Tj = (-g.lj) * cross(g.n, Fs);
-  if (p.rotation == ROT_BLOCKED) {
-    r.Ti = vec3{0.0, 0.0, 0.0};
-    r.Tj = r.Ti;
-  }
+  set_pair_forces(r, g, Fn, Fs, p.rotation == ROT_BLOCKED);
   r.e_el = 0.5 * Kn * delta * delta + spring_energy(Fs, Ks);
   return r;
 }

@@ -61,12 +61,8 @@ DEMC_HD ContactResult contact_step(const ContactParams &p, const PairKin &k, dou
     // apart: no tension; shear energy left in the spring is released by the separation
     r.w_fric = spring_energy(s.Fs, Ks);
     s.Fs = vec3{0.0, 0.0, 0.0};
-    r.F = s.Fs;
-    r.Ti = r.F;
-    r.Tj = r.F;
+    set_no_force(r);
     r.Kn = r.Ks = 0.0;
-    r.Fn = 0.0;
-    r.e_el = 0.0;
     r.touching = 0;
     return r;
   }
@@ -84,10 +80,7 @@ DEMC_HD ContactResult contact_step(const ContactParams &p, const PairKin &k, dou
   vec3 Fs = dt > 0.0 ? rotate_tangential(s.Fs, g.n, twist) - (Ks * dt) * g.vt : s.Fs;
   r.w_fric = cap_magnitude(Fs, fn * p.tan_phi_c, Ks);
   s.Fs = Fs;
-  r.Fn = fn;
-  r.F = fn * g.n + Fs;
-  r.Ti = (-g.li) * cross(g.n, Fs);
-  r.Tj = (-g.lj) * cross(g.n, Fs);
+  set_pair_forces(r, g, fn, Fs, false);
   r.e_el = 0.5 * Kn * u * u + spring_energy(Fs, Ks);
   return r;
 }

@@ -74,5 +74,32 @@ DEMC_HD double cap_magnitude(vec3 &f, double fmax, double k)
 
 DEMC_HD double spring_energy(vec3 f, double k) { return k > 0.0 ? 0.5 * dot(f, f) / k : 0.0; }
 
+// Force on j (normal part Fn n, compression positive, plus the shear force) and the torques the
+// shear force gives through the lever arms (physics.md section 1); none when rotations are
+// blocked. Works on any result struct with fields F, Ti, Tj, Fn.
+template <class Result>
+DEMC_HD void set_pair_forces(Result &r, const PairGeom &g, double Fn, vec3 Fs, bool blocked)
+{
+  r.Fn = Fn;
+  r.F = Fn * g.n + Fs;
+  if (blocked) {
+    r.Ti = vec3{0.0, 0.0, 0.0};
+    r.Tj = r.Ti;
+  } else {
+    r.Ti = (-g.li) * cross(g.n, Fs);
+    r.Tj = (-g.lj) * cross(g.n, Fs);
+  }
+}
+
+// An interaction that exerts nothing and stores no energy this step.
+template <class Result> DEMC_HD void set_no_force(Result &r)
+{
+  r.F = vec3{0.0, 0.0, 0.0};
+  r.Ti = r.F;
+  r.Tj = r.F;
+  r.Fn = 0.0;
+  r.e_el = 0.0;
+}
+
 }    // namespace demc
 #endif
