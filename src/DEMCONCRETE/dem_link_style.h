@@ -30,6 +30,9 @@ namespace DEMC {
     virtual void set_link_reference(int i, int m, double D0, double S) = 0;
     // interaction surface convention (demc::SurfaceMode) of links this style creates itself
     virtual int surface_mode() const = 0;
+    // called by create_links once all new links exist (ghosts current), for reference data
+    // that depends on a DE's other links
+    virtual void links_created() {}
   };
 
   // the DEMCONCRETE link style behind bond type btype (also under bond_style hybrid), or null

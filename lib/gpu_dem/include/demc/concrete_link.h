@@ -14,12 +14,6 @@ enum RotationMode { ROT_FREE = 0, ROT_BLOCKED = 1, ROT_MTL = 2 };
 // what a broken link leaves behind (physics.md section 5)
 enum RemnantMode { REMNANT_NONE = 0, REMNANT_SHEAR = 1, REMNANT_ALL = 2 };
 enum LinkStatus { LINK_INTACT = 0, LINK_REMNANT = 1 };
-enum LinkEvent {
-  EV_NONE = 0,
-  EV_BREAK_TENSION = 1,     // opening beyond the rupture opening
-  EV_BREAK_SHEAR = 2,       // Mohr-Coulomb strength exceeded
-  EV_REMNANT_SEPARATED = 3  // a frictional remnant opened and was removed
-};
 
 struct ConcreteParams {
   double E;           // micro Young modulus E_mu [Pa]

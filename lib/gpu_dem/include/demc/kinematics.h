@@ -7,6 +7,14 @@
 
 namespace demc {
 
+// What happened to a link in a step (every link law reports one; recorded by breaks/local)
+enum LinkEvent {
+  EV_NONE = 0,
+  EV_BREAK_TENSION = 1,     // opening (or strain) beyond rupture
+  EV_BREAK_SHEAR = 2,       // shear strength exceeded
+  EV_REMNANT_SEPARATED = 3  // a frictional remnant opened and was removed
+};
+
 // State of the two DEs of an interaction. By convention i is the DE with the lower atom ID, so
 // that the two MPI ranks owning a cross-boundary link do bit-identical arithmetic.
 struct PairKin {

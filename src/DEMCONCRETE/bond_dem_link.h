@@ -1,0 +1,168 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   DEMCONCRETE package for LAMMPS: discrete element model of concrete.
+   Machinery shared by the DEMCONCRETE link (bond) styles: BondBPM history, tag-ordered
+   evaluation of a host-and-device law over the bond list, breakage, per-DE accumulators,
+   stiffness for fix dem/timestep, breaks/local records, restarts. Each style supplies a law
+   (a traits struct, see compute_links) and its coefficients.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_BOND_DEM_LINK_H
+#define LMP_BOND_DEM_LINK_H
+
+#include "atom.h"
+#include "bond_bpm.h"
+#include "dem_common.h"
+#include "dem_link_style.h"
+#include "fix_bond_history.h"
+#include "fix_dem_timestep.h"
+#include "fix_store_local.h"
+#include "force.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <utility>
+
+namespace LAMMPS_NS {
+
+class BondDEMLink : public BondBPM, public DEMC::LinkStyle {
+ public:
+  BondDEMLink(class LAMMPS *, int nhist, const char *history_id);
+  ~BondDEMLink() override;
+  void settings(int, char **) override;
+  void init_style() override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void *extract(const char *, int &) override;
+
+  void link_counts(double *cnt) const override;
+  double link_elastic_energy() const override { return e_el_local; }
+  void intact_links_per_atom(double *cnt) override;
+  int surface_mode() const override { return surface; }
+  void set_link_reference(int i, int m, double D0, double S) override;
+
+ protected:
+  int surface;    // SurfaceMode for links without a stored reference
+  int acc_index;
+  class FixDEMTimestep *fix_dt;
+  class FixStoreLocal *fix_breaks;
+  char *id_fix_breaks;
+  int breaks_freq;
+  double counts_local[DEMC::CNT_N];
+  double e_el_local;
+  bigint synced_step;
+
+  // reference state of a link found without one (made by create_bonds, a data file, ...)
+  virtual void init_history(double *h, double D0, double S) = 0;
+  // 1 when the history h describes a cohesive (intact) link
+  virtual bool history_intact(int type, const double *h) const = 0;
+  virtual void write_params(FILE *) = 0;
+  virtual void read_params(FILE *) = 0;
+  virtual void allocate() = 0;
+
+  void store_data();
+  void store_bond(int n, int i, int j);
+  void sync_history_to_atoms();
+  void check_ghost_cutoff();
+  void record_event(int event, int i1, int i2, double li, const demc::vec3 &n);
+  // history slot of the link of owned DE i (or of j if i is a ghost) to DE j; -1 if none
+  int history_of(int &i, int &j, double *h);
+
+  /* ----------------------------------------------------------------------
+     The step of every link of this style: the Law traits give
+       Params, State (plain doubles, the bond history), Result,
+       Result step(const Params &, const demc::PairKin &, State &, double dt),
+       int state_class(const Params &, const State &)   (a DEMC::LinkCount),
+       void tally(double **acc, int i1, int i2, int nlocal, const Result &).
+     Result must have F, Ti, Tj, Kn, Ks, Kr, Ktw, li, lj, n, e_el, event, removed.
+  ------------------------------------------------------------------------- */
+  template <class Law>
+  void compute_links(int eflag, int vflag, const typename Law::Params *params)
+  {
+    using State = typename Law::State;
+    static_assert(sizeof(State) % sizeof(double) == 0, "link history must be plain doubles");
+    if (!fix_bond_history->stored_flag) {
+      fix_bond_history->stored_flag = true;
+      store_data();
+    }
+    if (hybrid_flag) fix_bond_history->compress_history();
+    ev_init(eflag, vflag);
+
+    // during setup the forces of the current state are rebuilt without advancing any history,
+    // so a continued run (or a restart) takes exactly the steps an uninterrupted run takes
+    const bool setup = update->setupflag;
+    if (setup) check_ghost_cutoff();
+    const double dt = setup ? 0.0 : update->dt;
+
+    double **x = atom->x, **v = atom->v, **omega = atom->omega;
+    double **f = atom->f, **torque = atom->torque;
+    double *radius = atom->radius;
+    tagint *tag = atom->tag;
+    double **acc = DEMC::atom_acc(lmp, acc_index);
+    int **bondlist = neighbor->bondlist;
+    const int nbondlist = neighbor->nbondlist;
+    const int nlocal = atom->nlocal;
+    const int newton_bond = force->newton_bond;
+    double **bondstore = fix_bond_history->bondstore;
+
+    for (double &c : counts_local) c = 0.0;
+    e_el_local = 0.0;
+
+    for (int n = 0; n < nbondlist; n++) {
+      if (bondlist[n][2] <= 0) continue;
+      int i1 = bondlist[n][0], i2 = bondlist[n][1];
+      const int type = bondlist[n][2];
+      if (tag[i2] < tag[i1]) std::swap(i1, i2);    // identical arithmetic on both owners
+
+      double *h = bondstore[n];
+      if (h[0] < 1e-30 || std::isnan(h[0])) store_bond(n, i1, i2);
+      State st;
+      std::memcpy(&st, h, sizeof(State));
+      const typename Law::Params &p = params[type];
+      const demc::PairKin kin = DEMC::gather_kin(x, v, omega, radius, i1, i2);
+      const auto r = Law::step(p, kin, st, dt);
+
+      if (!setup) {
+        std::memcpy(h, &st, sizeof(State));
+        Law::tally(acc, i1, i2, nlocal, r);
+        if (r.event != demc::EV_NONE) {
+          const int col = r.event == demc::EV_BREAK_TENSION ? DEMC::ACC_NBREAK_T
+              : r.event == demc::EV_BREAK_SHEAR             ? DEMC::ACC_NBREAK_S
+                                                            : DEMC::ACC_NSEP;
+          DEMC::tally_pair(acc, col, i1, i2, nlocal, 1.0);
+          if (fix_breaks && i1 < nlocal) record_event(r.event, i1, i2, r.li, r.n);
+        }
+        if (r.removed) {
+          bondlist[n][2] = 0;
+          process_broken(i1, i2);
+          continue;
+        }
+      } else if (r.removed) {
+        continue;
+      }
+
+      if (newton_bond || i1 < nlocal) {
+        DEMC::add3(f[i1], -r.F);
+        DEMC::add3(torque[i1], r.Ti);
+        if (fix_dt) fix_dt->add(i1, r.n, r.Kn, r.Ks, r.li, r.Kr, r.Ktw);
+      }
+      if (newton_bond || i2 < nlocal) {
+        DEMC::add3(f[i2], r.F);
+        DEMC::add3(torque[i2], r.Tj);
+        if (fix_dt) fix_dt->add(i2, r.n, r.Kn, r.Ks, r.lj, r.Kr, r.Ktw);
+      }
+      const double w = (i1 < nlocal ? 0.5 : 0.0) + (i2 < nlocal ? 0.5 : 0.0);
+      counts_local[Law::state_class(p, st)] += w;
+      e_el_local += w * r.e_el;
+      if (evflag)
+        ev_tally_xyz(i1, i2, nlocal, newton_bond, r.e_el, -r.F.x, -r.F.y, -r.F.z, -kin.d.x,
+                     -kin.d.y, -kin.d.z);
+    }
+    if (hybrid_flag) fix_bond_history->uncompress_history();
+  }
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
