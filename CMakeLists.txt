@@ -70,6 +70,9 @@ add_custom_target(dem-python ALL
   COMMENT "Python modules lammps and demconcrete in ${DEM_PYTHON_DIR}")
 add_dependencies(dem-python lammps)
 
+# specimen generator (program dem_specimen and library), see tools/specimen/README.md
+add_subdirectory(tools/specimen)
+
 if(DEM_ENABLE_TESTING)
   enable_testing()
   add_subdirectory(unittest)

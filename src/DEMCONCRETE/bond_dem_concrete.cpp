@@ -23,7 +23,8 @@ namespace {
 struct ConcreteLaw {
   using Params = demc::ConcreteParams;
   using State = demc::LinkState;
-  static demc::LinkResult step(const Params &p, const demc::PairKin &k, State &s, double dt)
+  static demc::LinkResult step(const Params &p, const demc::PairKin &k, State &s, double dt, int,
+                               int)
   {
     return demc::concrete_link_step(p, k, s, dt);
   }
@@ -64,12 +65,20 @@ void BondDEMConcrete::allocate()
   for (int i = 1; i < np1; i++) setflag[i] = 0;
 }
 
+// links can stretch to the rupture opening (remnants: to the open factor) before they go
+double BondDEMConcrete::max_link_stretch(const demc::ConcreteParams &p)
+{
+  double stretch = 1.0 + (1.0 + p.zeta) * p.T / p.E;
+  if (p.remnant == demc::REMNANT_ALL) stretch = std::fmax(stretch, p.remnant_open);
+  return stretch;
+}
+
 void BondDEMConcrete::compute(int eflag, int vflag)
 {
   compute_links<ConcreteLaw>(eflag, vflag, params.data());
 }
 
-void BondDEMConcrete::init_history(double *h, double D0, double S)
+void BondDEMConcrete::init_history(int, double *h, double D0, double S)
 {
   demc::LinkState s;
   demc::link_init(s, D0, S);
@@ -88,16 +97,16 @@ bool BondDEMConcrete::history_intact(int, const double *h) const
              rotation free|blocked|mtl [beta_r eta_r beta_tw eta_tw]
 ------------------------------------------------------------------------- */
 
-void BondDEMConcrete::coeff(int narg, char **arg)
+demc::ConcreteParams BondDEMConcrete::parse_coeff(LAMMPS *lmp, int narg, char **arg)
 {
+  Error *error = lmp->error;
+  Atom *atom = lmp->atom;
+  (void) atom;
   if (narg < 9)
     error->all(FLERR,
                "Bond dem/concrete: got {} coefficients; expected bond_coeff N micro|macro E "
                "rs|nu T C0 phi_i phi_c zeta [keywords]",
                narg);
-  if (!allocated) allocate();
-  int ilo, ihi;
-  utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
 
   demc::ConcreteParams p{};
   bool macro;
@@ -206,16 +215,21 @@ void BondDEMConcrete::coeff(int narg, char **arg)
     p.rs = second;
     p.E = E;
   }
+  return p;
+}
 
+void BondDEMConcrete::coeff(int narg, char **arg)
+{
+  const demc::ConcreteParams p = parse_coeff(lmp, narg, arg);
+  if (!allocated) allocate();
+  int ilo, ihi;
+  utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
     params[i] = p;
     setflag[i] = 1;
     count++;
-    // links can stretch to the rupture opening (remnants: to the open factor) before they go
-    double stretch = 1.0 + (1.0 + p.zeta) * p.T / p.E;
-    if (p.remnant == demc::REMNANT_ALL) stretch = std::fmax(stretch, p.remnant_open);
-    max_stretch = std::fmax(max_stretch, stretch);
+    max_stretch = std::fmax(max_stretch, max_link_stretch(p));
   }
   if (count == 0) error->all(FLERR, "Bond dem/concrete: no bond type in range {}", arg[0]);
 }

@@ -25,13 +25,16 @@ class BondDEMConcrete : public BondDEMLink {
   ~BondDEMConcrete() override;
   void compute(int, int) override;
   void coeff(int, char **) override;
+  // coefficients of one bond_coeff line (arg[0]: the type range), checked
+  static demc::ConcreteParams parse_coeff(class LAMMPS *, int narg, char **arg);
+  static double max_link_stretch(const demc::ConcreteParams &);
   double single(int, double, int, int, double &) override;
 
  protected:
   std::vector<demc::ConcreteParams> params;
 
   void allocate() override;
-  void init_history(double *h, double D0, double S) override;
+  void init_history(int type, double *h, double D0, double S) override;
   bool history_intact(int type, const double *h) const override;
   void write_params(FILE *) override;
   void read_params(FILE *) override;

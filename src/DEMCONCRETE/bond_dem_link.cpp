@@ -5,6 +5,7 @@
 
 #include "bond_dem_link.h"
 
+#include "bond_hybrid.h"
 #include "comm.h"
 #include "demc/contact.h"
 #include "domain.h"
@@ -76,6 +77,14 @@ void BondDEMLink::settings(int narg, char **arg)
 void BondDEMLink::init_style()
 {
   BondBPM::init_style();
+  // LAMMPS 4Feb2025: under bond_style hybrid, the evolving histories of several BPM sub-styles
+  // are mixed up at re-neighbouring (FixBondHistory compress/uncompress); dem/link holds every
+  // law in one style instead
+  if (dynamic_cast<BondHybrid *>(force->bond) && n_histories > 1)
+    error->all(FLERR,
+               "Bond {}: use bond_style dem/link (one law per bond type) instead of bond_style "
+               "hybrid with several link styles",
+               force->bond_style);
   if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag || !atom->rmass_flag)
     error->all(FLERR, "Bond {} requires atom style bpm/sphere (radius, rmass, omega, torque)",
                force->bond_style);
@@ -120,7 +129,12 @@ void BondDEMLink::store_bond(int n, int i, int j)
   double **x = atom->x;
   double *radius = atom->radius;
   const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
-  init_history(fix_bond_history->bondstore[n], sqrt(dx * dx + dy * dy + dz * dz),
+  int type = 0;
+  for (int m = 0; m < atom->num_bond[i < atom->nlocal ? i : j] && !type; m++) {
+    const int me = i < atom->nlocal ? i : j, other = i < atom->nlocal ? j : i;
+    if (atom->bond_atom[me][m] == atom->tag[other]) type = atom->bond_type[me][m];
+  }
+  init_history(type, fix_bond_history->bondstore[n], sqrt(dx * dx + dy * dy + dz * dz),
                demc::interaction_surface(radius[i], radius[j], surface));
   tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
@@ -150,7 +164,7 @@ void BondDEMLink::store_data()
         error->one(FLERR, "Bond {}: atom {} of a link is missing", force->bond_style, atom->bond_atom[i][m]);
       j = domain->closest_image(i, j);
       const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
-      init_history(h.data(), sqrt(dx * dx + dy * dy + dz * dz),
+      init_history(type, h.data(), sqrt(dx * dx + dy * dy + dz * dz),
                    demc::interaction_surface(radius[i], radius[j], surface));
       for (int k = 0; k < nhistory; k++) fix_bond_history->update_atom_value(i, m, k, h[k]);
     }
@@ -161,7 +175,7 @@ void BondDEMLink::store_data()
 void BondDEMLink::set_link_reference(int i, int m, double D0, double S)
 {
   std::vector<double> h(nhistory);
-  init_history(h.data(), D0, S);
+  init_history(atom->bond_type[i][m], h.data(), D0, S);
   for (int k = 0; k < nhistory; k++) fix_bond_history->update_atom_value(i, m, k, h[k]);
 }
 

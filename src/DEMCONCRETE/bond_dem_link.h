@@ -54,7 +54,7 @@ class BondDEMLink : public BondBPM, public DEMC::LinkStyle {
   bigint synced_step;
 
   // reference state of a link found without one (made by create_bonds, a data file, ...)
-  virtual void init_history(double *h, double D0, double S) = 0;
+  virtual void init_history(int type, double *h, double D0, double S) = 0;
   // 1 when the history h describes a cohesive (intact) link
   virtual bool history_intact(int type, const double *h) const = 0;
   virtual void write_params(FILE *) = 0;
@@ -72,7 +72,8 @@ class BondDEMLink : public BondBPM, public DEMC::LinkStyle {
   /* ----------------------------------------------------------------------
      The step of every link of this style: the Law traits give
        Params, State (plain doubles, the bond history), Result,
-       Result step(const Params &, const demc::PairKin &, State &, double dt),
+       Result step(const Params &, const demc::PairKin &, State &, double dt,
+                   int itype, int jtype)   (atom types of the lower- and higher-ID DE),
        int state_class(const Params &, const State &)   (a DEMC::LinkCount),
        void tally(double **acc, int i1, int i2, int nlocal, const Result &).
      Result must have F, Ti, Tj, Kn, Ks, Kr, Ktw, li, lj, n, e_el, event, removed.
@@ -121,7 +122,7 @@ class BondDEMLink : public BondBPM, public DEMC::LinkStyle {
       std::memcpy(&st, h, sizeof(State));
       const typename Law::Params &p = params[type];
       const demc::PairKin kin = DEMC::gather_kin(x, v, omega, radius, i1, i2);
-      const auto r = Law::step(p, kin, st, dt);
+      const auto r = Law::step(p, kin, st, dt, atom->type[i1], atom->type[i2]);
 
       if (!setup) {
         std::memcpy(h, &st, sizeof(State));

@@ -25,7 +25,8 @@
 using namespace LAMMPS_NS;
 
 /* ----------------------------------------------------------------------
-   create_links group1 group2 gamma G link I J btype [link I J btype ...] [surface min|mean]
+   create_links group1 group2 gamma G link I J btype [link|chain I J btype ...] [surface min|mean]
+   chain: only consecutive DEs (IDs n, n+1) of one molecule (a bar) are linked
 ------------------------------------------------------------------------- */
 
 void CreateLinks::command(int narg, char **arg)
@@ -51,11 +52,13 @@ void CreateLinks::command(int narg, char **arg)
 
   const int nt = atom->ntypes;
   type_map.assign((nt + 1) * (nt + 1), 0);
+  chain_map.assign((nt + 1) * (nt + 1), 0);
   int surface = -1;
   int iarg = 4;
   while (iarg < narg) {
-    if (strcmp(arg[iarg], "link") == 0) {
-      if (iarg + 4 > narg) error->all(FLERR, "create_links: link needs I J btype");
+    if (strcmp(arg[iarg], "link") == 0 || strcmp(arg[iarg], "chain") == 0) {
+      const bool chain = strcmp(arg[iarg], "chain") == 0;
+      if (iarg + 4 > narg) error->all(FLERR, "create_links: {} needs I J btype", arg[iarg]);
       int ilo, ihi, jlo, jhi;
       utils::bounds(FLERR, arg[iarg + 1], 1, nt, ilo, ihi, error);
       utils::bounds(FLERR, arg[iarg + 2], 1, nt, jlo, jhi, error);
@@ -64,7 +67,10 @@ void CreateLinks::command(int narg, char **arg)
         error->all(FLERR, "create_links: link bond type {} is not in [1, {}]", arg[iarg + 3],
                    atom->nbondtypes);
       for (int i = ilo; i <= ihi; i++)
-        for (int j = jlo; j <= jhi; j++) type_map[i * (nt + 1) + j] = type_map[j * (nt + 1) + i] = bt;
+        for (int j = jlo; j <= jhi; j++) {
+          type_map[i * (nt + 1) + j] = type_map[j * (nt + 1) + i] = bt;
+          chain_map[i * (nt + 1) + j] = chain_map[j * (nt + 1) + i] = chain;
+        }
       iarg += 4;
     } else if (strcmp(arg[iarg], "surface") == 0) {
       if (iarg + 2 > narg) error->all(FLERR, "create_links: surface needs min or mean");
@@ -87,6 +93,11 @@ void CreateLinks::command(int narg, char **arg)
                  "create_links: bond type {} is not a DEMCONCRETE link style with coefficients; "
                  "define bond_style and bond_coeff {} first",
                  bt, bt);
+
+  bool any_chain = false;
+  for (char c : chain_map) any_chain = any_chain || c;
+  if (any_chain && !atom->molecule_flag)
+    error->all(FLERR, "create_links: chain needs molecule IDs (one per bar; atom_style bpm/sphere)");
 
   // ghosts out to the longest possible link
   lmp->init();
@@ -164,6 +175,11 @@ void CreateLinks::command(int narg, char **arg)
             const double ddx = x[b][0] - x[a][0], ddy = x[b][1] - x[a][1], ddz = x[b][2] - x[a][2];
             const double D = sqrt(ddx * ddx + ddy * ddy + ddz * ddz);
             if (D > gamma * (radius[i] + radius[j])) continue;
+            // bars: only consecutive DEs (IDs n, n+1) of the same bar (molecule) are linked
+            if (chain_map[type[i] * (nt + 1) + type[j]] &&
+                (atom->molecule[i] != atom->molecule[j] ||
+                 (tag[i] - tag[j] != 1 && tag[j] - tag[i] != 1)))
+              continue;
             if (newton_bond && tag[i] > tag[j]) continue;
             bool already = false;
             for (int m = 0; m < atom->num_bond[i]; m++)
@@ -250,6 +266,7 @@ void CreateLinks::command(int narg, char **arg)
 
   Special special(lmp);
   special.build();
+  for (auto *ls : DEMC::link_styles(lmp)) ls->links_created();
 
   std::string types;
   for (int bt = 1; bt <= atom->nbondtypes; bt++) {

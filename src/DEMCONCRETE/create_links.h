@@ -27,6 +27,7 @@ class CreateLinks : public Command {
 
  private:
   std::vector<int> type_map;    // (ntypes+1)^2 -> bond type, 0: none given
+  std::vector<char> chain_map;  // (ntypes+1)^2 -> 1: link only consecutive DEs of a bar
 };
 
 }    // namespace LAMMPS_NS

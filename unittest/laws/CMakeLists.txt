@@ -1,5 +1,5 @@
 # Law-level unit tests: call the host-and-device interaction laws of lib/gpu_dem/include/demc
-# directly (no LAMMPS) and check them against analytic results (physics.md sections 2-5, 8, 10).
+# directly (no LAMMPS) and check them against analytic results (physics.md sections 2-6, 8, 10).
 include(GoogleTest)
 
 add_executable(test_laws
@@ -11,7 +11,9 @@ add_executable(test_laws
   test_contact_law.cpp
   test_energy_bookkeeping.cpp
   test_stiffness_dt.cpp
-  test_macro_micro.cpp)
+  test_macro_micro.cpp
+  test_steel_link.cpp
+  test_interface_link.cpp)
 target_include_directories(test_laws PRIVATE ${PROJECT_SOURCE_DIR}/lib/gpu_dem/include
                                              ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(test_laws PRIVATE cxx_std_17)

@@ -11,7 +11,7 @@
 #ifndef DEMC_INTERFACE_LINK_H
 #define DEMC_INTERFACE_LINK_H
 
-#include "demc/concrete_link.h"    // LinkEvent, LinkStatus, tension envelope helpers
+#include "demc/concrete_link.h"    // LinkStatus, tension envelope helpers (LinkEvent: kinematics.h)
 
 namespace demc {
 

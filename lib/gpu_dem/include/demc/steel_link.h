@@ -10,7 +10,7 @@
 #ifndef DEMC_STEEL_LINK_H
 #define DEMC_STEEL_LINK_H
 
-#include "demc/concrete_link.h"    // LinkEvent, LinkStatus
+#include "demc/concrete_link.h"    // LinkStatus; LinkEvent comes with kinematics.h
 
 namespace demc {
 
