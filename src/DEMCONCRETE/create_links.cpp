@@ -26,7 +26,7 @@ using namespace LAMMPS_NS;
 
 /* ----------------------------------------------------------------------
    create_links group1 group2 gamma G link I J btype [link|chain I J btype ...] [surface min|mean]
-   chain: only consecutive DEs (IDs n, n+1) of one molecule (a bar) are linked
+   chain: only consecutive DEs (IDs n, n+1) of one molecule (a bar, molecule ID > 0) are linked
 ------------------------------------------------------------------------- */
 
 void CreateLinks::command(int narg, char **arg)
@@ -177,7 +177,7 @@ void CreateLinks::command(int narg, char **arg)
             if (D > gamma * (radius[i] + radius[j])) continue;
             // bars: only consecutive DEs (IDs n, n+1) of the same bar (molecule) are linked
             if (chain_map[type[i] * (nt + 1) + type[j]] &&
-                (atom->molecule[i] != atom->molecule[j] ||
+                (atom->molecule[i] <= 0 || atom->molecule[i] != atom->molecule[j] ||
                  (tag[i] - tag[j] != 1 && tag[j] - tag[i] != 1)))
               continue;
             if (newton_bond && tag[i] > tag[j]) continue;

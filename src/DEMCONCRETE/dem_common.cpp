@@ -69,6 +69,8 @@ DEMC::LinkStyle *DEMC::link_style_of_type(LAMMPS *lmp, int btype)
         return as_link_style(hyb->styles[m]);
     return nullptr;
   }
+  // a plain style: it must have coefficients for this type
+  if (!b->setflag || !b->setflag[btype]) return nullptr;
   return as_link_style(b);
 }
 

@@ -1,7 +1,9 @@
 # GPU tests: built wherever CUDA is compiled in; each test skips (reported as skipped by ctest)
 # where no CUDA device is visible.
-add_executable(test_gpu_link_law test_gpu_link_law.cpp)
-target_link_libraries(test_gpu_link_law PRIVATE gpu_dem GTest::gtest_main)
-target_compile_options(test_gpu_link_law PRIVATE -ffp-contract=off)
-gtest_discover_tests(test_gpu_link_law PROPERTIES LABELS gpu SKIP_REGULAR_EXPRESSION "SKIPPED"
-                     DISCOVERY_TIMEOUT 60)
+foreach(_t test_gpu_link_law test_gpu_rebar_laws)
+  add_executable(${_t} ${_t}.cpp)
+  target_link_libraries(${_t} PRIVATE gpu_dem GTest::gtest_main)
+  target_compile_options(${_t} PRIVATE -ffp-contract=off)
+  gtest_discover_tests(${_t} PROPERTIES LABELS gpu SKIP_REGULAR_EXPRESSION "SKIPPED"
+                       DISCOVERY_TIMEOUT 60)
+endforeach()
