@@ -264,9 +264,10 @@ void CreateLinks::command(int narg, char **arg)
   MPI_Allreduce(&ncreated, &ncreatedall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (!newton_bond) ncreatedall /= 2;
 
+  // before the special lists are built: Special uses the atom map as scratch space
+  for (auto *ls : DEMC::link_styles(lmp)) ls->links_created();
   Special special(lmp);
   special.build();
-  for (auto *ls : DEMC::link_styles(lmp)) ls->links_created();
 
   std::string types;
   for (int bt = 1; bt <= atom->nbondtypes; bt++) {
