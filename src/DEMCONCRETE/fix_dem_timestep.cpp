@@ -153,7 +153,7 @@ void FixDEMTimestep::reset_dt(bool first)
     if (!(mask[i] & groupbit)) continue;
     const double m = rmass[i];
     const double inertia = 0.4 * m * radius[i] * radius[i];
-    const double t = demc::critical_time(m, inertia, kt[i], kr[i]);
+    const double t = demc::critical_time_sq(m, inertia, kt[i], kr[i]);
     if (t < 0.0)
       error->one(FLERR,
                  "Fix dem/timestep: DE {} has a negative or NaN stiffness sum (translation {} {} "
@@ -164,9 +164,11 @@ void FixDEMTimestep::reset_dt(bool first)
       who = tag[i];
     }
   }
+  // tc holds the square of the critical time until here: one root for the global minimum
   double tcall;
   MPI_Allreduce(&tc, &tcall, 1, MPI_DOUBLE, MPI_MIN, world);
   bigint mine = (tc == tcall) ? (bigint) who : 0, whoall;
+  if (tcall < 1.0e299) tcall = sqrt(tcall);
   MPI_Allreduce(&mine, &whoall, 1, MPI_LMP_BIGINT, MPI_MAX, world);
   tc_last = tcall;
   tc_atom = (tagint) whoall;

@@ -142,7 +142,8 @@ DEMC_HD LinkResult concrete_link_step(const ConcreteParams &p, PairKin k, LinkSt
     const double Ft = p.T * s.S;
     const double del_el = Ft / Kn;
     const double del_r = del_el * (1.0 + p.zeta);
-    const double w_before = softening_dissipation(Kn, Ft, p.zeta, s.dmax);
+    // the softening bookkeeping only matters once the elastic limit has been passed
+    const double w_before = s.dmax > del_el ? softening_dissipation(Kn, Ft, p.zeta, s.dmax) : 0.0;
     double dm = s.dmax;
     if (delta > dm) dm = delta;
 
@@ -180,7 +181,7 @@ DEMC_HD LinkResult concrete_link_step(const ConcreteParams &p, PairKin k, LinkSt
       Fn = -Ksec * delta;
       e_norm = 0.5 * Ksec * delta * delta;
     }
-    r.w_frac = softening_dissipation(Kn, Ft, p.zeta, dm) - w_before;
+    r.w_frac = dm > del_el ? softening_dissipation(Kn, Ft, p.zeta, dm) - w_before : 0.0;
     s.dmax = dm;
     const double damage = 1.0 - Ksec / Kn;
     r.damage = damage;

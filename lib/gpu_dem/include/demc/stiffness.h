@@ -32,5 +32,23 @@ DEMC_HD double critical_time(double m, double I, const double *kt, const double 
   return tc;
 }
 
+// Square of critical_time, with one division per DOF kind instead of six square roots:
+// sqrt(min m/k) = min sqrt(m/k) exactly (sqrt is monotonic and correctly rounded), so the caller
+// may take the root once, after the minimum over all DEs. -1 for a negative or NaN stiffness,
+// a huge value for a free DE.
+DEMC_HD double critical_time_sq(double m, double I, const double *kt, const double *kr)
+{
+  double kmax = 0.0, rmax = 0.0;
+  for (int w = 0; w < 3; w++) {
+    if (!(kt[w] >= 0.0) || !(kr[w] >= 0.0)) return -1.0;
+    kmax = dmax(kmax, kt[w]);
+    rmax = dmax(rmax, kr[w]);
+  }
+  double t2 = 1.0e300;
+  if (kmax > 0.0) t2 = m / kmax;
+  if (rmax > 0.0) t2 = dmin(t2, I / rmax);
+  return t2;
+}
+
 }    // namespace demc
 #endif
