@@ -72,6 +72,7 @@ add_dependencies(dem-python lammps)
 
 # specimen generator (program dem_specimen and library), see tools/specimen/README.md
 add_subdirectory(tools/specimen)
+set_target_properties(dem_specimen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 if(DEM_ENABLE_TESTING)
   enable_testing()
