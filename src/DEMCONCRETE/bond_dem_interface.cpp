@@ -39,6 +39,7 @@ struct InterfaceLaw {
   }
   static int state_class(const Params &p, const State &s)
   {
+    if (s.status == demc::LINK_REMNANT) return CNT_REMNANT;
     const double del_el = p.law.T / p.law.E * s.D0;
     return s.dmax > del_el ? CNT_SOFTENING : CNT_INTACT;
   }

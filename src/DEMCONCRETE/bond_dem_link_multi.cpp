@@ -102,6 +102,7 @@ struct MultiLaw {
       return s.h[2] > p.concrete.T / p.concrete.E * s.h[0] ? CNT_SOFTENING : CNT_INTACT;
     }
     if (p.law == Multi::LAW_STEEL) return s.h[1] != 0.0 ? CNT_SOFTENING : CNT_INTACT;
+    if (s.h[6] == demc::LINK_REMNANT) return CNT_REMNANT;
     return s.h[5] > p.iface.law.T / p.iface.law.E * s.h[0] ? CNT_SOFTENING : CNT_INTACT;
   }
   static void tally(double **acc, int i1, int i2, int nlocal, const MultiResult &r)

@@ -348,9 +348,40 @@ TEST(InterfaceLink, TensionSofteningEnergyAndRupture)
     int guard = 0;
     while (r.event == EV_NONE && guard++ < 5000) step(h);
     EXPECT_EQ(r.event, EV_BREAK_TENSION);
-    EXPECT_EQ(r.removed, 1);
+    // spheres that still overlap keep a compression-only remnant, the others are deleted
+    const double overlap = Rs + Rc - norm(vec3{a0, rho0 + open, 0.0});
+    EXPECT_EQ(r.removed, overlap > 0.0 ? 0 : 1);
     EXPECT_EQ(norm(r.F), 0.0);
     EXPECT_NEAR(wsum, G, 1e-12 * G) << "the fracture energy of the link, all of it";
+  }
+}
+
+// After radial rupture with the spheres still overlapping (the bar slid under the concrete DE),
+// the remnant starts from the overlap at rupture: no force then (no energy injected), a
+// compression-only spring K_c = E S/(Rs+Rc) for deeper overlaps, deletion once the spheres no
+// longer overlap (an ordinary contact then starts from zero overlap).
+TEST(InterfaceLink, RuptureRemnantStartsFromTheOverlap)
+{
+  const InterfaceParams p = iparams();
+  InterfaceState s;
+  init(s);
+  s.status = LINK_REMNANT;
+  const double D = 0.9 * (Rs + Rc), u0 = Rs + Rc - D;
+  s.dmax = u0;    // overlap at rupture
+  const double Kc = p.E * s.S / (Rs + Rc);
+  for (int sj : {0, 1}) {
+    InterfaceState t = s;
+    InterfaceResult r = interface_link_step(p, kin(vec3{0.0, D, 0.0}, O, O, O, O, sj), t, sj, DT);
+    EXPECT_EQ(r.removed, 0);
+    EXPECT_EQ(norm(r.F), 0.0);
+    EXPECT_EQ(r.e_el, 0.0);
+    const double D2 = D - 0.1 * u0;    // closer by 10 % of the overlap
+    r = interface_link_step(p, kin(vec3{0.0, D2, 0.0}, O, O, O, O, sj), t, sj, DT);
+    EXPECT_NEAR(r.Fn, Kc * (Rs + Rc - D2 - u0), 1e-12 * Kc * u0);
+    EXPECT_NEAR(r.e_el, 0.5 * Kc * std::pow(Rs + Rc - D2 - u0, 2), 1e-10 * r.e_el);
+    r = interface_link_step(p, kin(vec3{0.0, 1.01 * (Rs + Rc), 0.0}, O, O, O, O, sj), t, sj, DT);
+    EXPECT_EQ(r.removed, 1);
+    EXPECT_EQ(r.event, EV_REMNANT_SEPARATED);
   }
 }
 

@@ -158,6 +158,33 @@ DEMC_HD InterfaceResult interface_link_step(const InterfaceParams &p, const Pair
   // sg times a quantity of j relative to i is that of the concrete DE relative to the steel DE
   const double sg = steel_is_j ? -1.0 : 1.0;
 
+  if (s.status == LINK_REMNANT) {
+    // after radial rupture, while the spheres still overlap: compression-only along the branch
+    // line from the overlap they had at rupture (kept in dmax), so that no force jumps in; it
+    // is removed once they no longer overlap, and an ordinary contact takes over from zero
+    const double u = k.Ri + k.Rj - g.D;
+    const double Kc = p.E * s.S / (k.Ri + k.Rj);
+    if (u <= 0.0) {
+      r.event = EV_REMNANT_SEPARATED;
+      r.removed = 1;
+      set_no_force(r);
+      r.Kn = r.Ks = r.Kr_steel = 0.0;
+    } else {
+      const double c = u - s.dmax;
+      set_pair_forces(r, g, c > 0.0 ? Kc * c : 0.0, vec3{0.0, 0.0, 0.0}, false);
+      r.e_el = c > 0.0 ? 0.5 * Kc * c * c : 0.0;
+      r.Kn = Kc;
+      r.Ks = 0.0;
+      r.Kr_steel = 0.0;
+    }
+    r.Fb = 0.0;
+    r.slip = s.s;
+    r.tau = 0.0;
+    r.delta = 0.0;
+    r.damage = 1.0;
+    return r;
+  }
+
   // bar tangent turned with the steel DE by the angle |w| dt about w (exact for a constant w over
   // the step, whose rate the velocity-Verlet force call gives at mid-step), renormalised
   vec3 tb = s.tb;
@@ -205,11 +232,15 @@ DEMC_HD InterfaceResult interface_link_step(const InterfaceParams &p, const Pair
   double dm = s.dmax;
 
   if (dt > 0.0 && delta > del_r) {
-    // tensile rupture: the rest of the fracture energy and every stored spring energy go now
+    // tensile rupture: the rest of the fracture energy and every stored spring energy go now;
+    // spheres that still overlap (the bar slid under the concrete DE) keep a compression-only
+    // remnant that starts from their current overlap
     r.event = EV_BREAK_TENSION;
-    r.removed = 1;
+    const double overlap = k.Ri + k.Rj - g.D;
+    r.removed = overlap > 0.0 ? 0 : 1;
     r.w_frac = 0.5 * Ft * del_r - w_before + eb_old + spring_energy(s.Fperp, Ks);
-    s.dmax = delta;
+    s.dmax = r.removed ? delta : overlap;
+    if (!r.removed) s.status = LINK_REMNANT;
     s.Fperp = vec3{0.0, 0.0, 0.0};
     r.F = s.Fperp;
     r.Ti = r.F;
