@@ -44,7 +44,7 @@ static_assert(sizeof(demc::LinkState) == demc::LINK_STATE_SIZE * sizeof(double),
 }    // namespace
 
 BondDEMConcrete::BondDEMConcrete(LAMMPS *_lmp) :
-    BondDEMLink(_lmp, demc::LINK_STATE_SIZE, "HISTORY_DEM_CONCRETE")
+    BondDEMLinkTyped<demc::ConcreteParams>(_lmp, demc::LINK_STATE_SIZE, "HISTORY_DEM_CONCRETE")
 {
   single_extra = 7;
   svector = new double[single_extra];
@@ -53,16 +53,6 @@ BondDEMConcrete::BondDEMConcrete(LAMMPS *_lmp) :
 BondDEMConcrete::~BondDEMConcrete()
 {
   delete[] svector;
-  if (allocated) memory->destroy(setflag);
-}
-
-void BondDEMConcrete::allocate()
-{
-  allocated = 1;
-  const int np1 = atom->nbondtypes + 1;
-  params.assign(np1, demc::ConcreteParams{});
-  memory->create(setflag, np1, "bond:setflag");
-  for (int i = 1; i < np1; i++) setflag[i] = 0;
 }
 
 // links can stretch to the rupture opening (remnants: to the open factor) before they go
@@ -221,17 +211,7 @@ demc::ConcreteParams BondDEMConcrete::parse_coeff(LAMMPS *lmp, int narg, char **
 void BondDEMConcrete::coeff(int narg, char **arg)
 {
   const demc::ConcreteParams p = parse_coeff(lmp, narg, arg);
-  if (!allocated) allocate();
-  int ilo, ihi;
-  utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
-  int count = 0;
-  for (int i = ilo; i <= ihi; i++) {
-    params[i] = p;
-    setflag[i] = 1;
-    count++;
-    max_stretch = std::fmax(max_stretch, max_link_stretch(p));
-  }
-  if (count == 0) error->all(FLERR, "Bond dem/concrete: no bond type in range {}", arg[0]);
+  set_coeffs(arg, p, max_link_stretch(p));
 }
 
 /* ----------------------------------------------------------------------
@@ -263,21 +243,3 @@ double BondDEMConcrete::single(int type, double /*rsq*/, int i, int j, double &f
   return r.e_el;
 }
 
-/* ---------------------------------------------------------------------- */
-
-void BondDEMConcrete::write_params(FILE *fp)
-{
-  fwrite(&params[1], sizeof(demc::ConcreteParams), atom->nbondtypes, fp);
-  fwrite(&setflag[1], sizeof(int), atom->nbondtypes, fp);
-}
-
-void BondDEMConcrete::read_params(FILE *fp)
-{
-  if (comm->me == 0) {
-    utils::sfread(FLERR, &params[1], sizeof(demc::ConcreteParams), atom->nbondtypes, fp, nullptr,
-                  error);
-    utils::sfread(FLERR, &setflag[1], sizeof(int), atom->nbondtypes, fp, nullptr, error);
-  }
-  MPI_Bcast(&params[1], sizeof(demc::ConcreteParams) * atom->nbondtypes, MPI_BYTE, 0, world);
-  MPI_Bcast(&setflag[1], atom->nbondtypes, MPI_INT, 0, world);
-}

@@ -11,7 +11,7 @@ BondStyle(dem/concrete,BondDEMConcrete);
 #ifndef LMP_BOND_DEM_CONCRETE_H
 #define LMP_BOND_DEM_CONCRETE_H
 
-#include "bond_dem_link.h"
+#include "bond_dem_link_typed.h"
 #include "demc/concrete_link.h"
 
 #include <vector>
@@ -19,7 +19,7 @@ BondStyle(dem/concrete,BondDEMConcrete);
 namespace LAMMPS_NS {
 
 // Cohesive concrete link (physics.md sections 2-5): the law is demc::concrete_link_step.
-class BondDEMConcrete : public BondDEMLink {
+class BondDEMConcrete : public BondDEMLinkTyped<demc::ConcreteParams> {
  public:
   BondDEMConcrete(class LAMMPS *);
   ~BondDEMConcrete() override;
@@ -31,13 +31,8 @@ class BondDEMConcrete : public BondDEMLink {
   double single(int, double, int, int, double &) override;
 
  protected:
-  std::vector<demc::ConcreteParams> params;
-
-  void allocate() override;
   void init_history(int type, double *h, double D0, double S) override;
   bool history_intact(int type, const double *h) const override;
-  void write_params(FILE *) override;
-  void read_params(FILE *) override;
 };
 
 }    // namespace LAMMPS_NS

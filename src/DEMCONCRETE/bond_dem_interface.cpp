@@ -54,7 +54,7 @@ static_assert(sizeof(demc::InterfaceState) == demc::INTERFACE_STATE_SIZE * sizeo
 }    // namespace
 
 BondDEMInterface::BondDEMInterface(LAMMPS *_lmp, const char *history_id) :
-    BondDEMLink(_lmp, demc::INTERFACE_STATE_SIZE, history_id), bar(nullptr),
+    BondDEMLinkTyped<InterfaceLinkParams>(_lmp, demc::INTERFACE_STATE_SIZE, history_id), bar(nullptr),
     nmax_bar(0)
 {
   single_extra = 7;
@@ -66,16 +66,6 @@ BondDEMInterface::~BondDEMInterface()
 {
   delete[] svector;
   memory->destroy(bar);
-  if (allocated) memory->destroy(setflag);
-}
-
-void BondDEMInterface::allocate()
-{
-  allocated = 1;
-  const int np1 = atom->nbondtypes + 1;
-  params.assign(np1, Params{});
-  memory->create(setflag, np1, "bond:setflag");
-  for (int i = 1; i < np1; i++) setflag[i] = 0;
 }
 
 bool BondDEMInterface::is_steel_type(int t) const
@@ -174,18 +164,8 @@ BondDEMInterface::Params BondDEMInterface::parse_coeff(LAMMPS *lmp, int narg, ch
 
 void BondDEMInterface::coeff(int narg, char **arg)
 {
-  const BondDEMInterface::Params p = parse_coeff(lmp, narg, arg);
-  if (!allocated) allocate();
-  int ilo, ihi;
-  utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
-  int count = 0;
-  for (int i = ilo; i <= ihi; i++) {
-    params[i] = p;
-    setflag[i] = 1;
-    count++;
-    max_stretch = std::fmax(max_stretch, max_link_stretch(p));
-  }
-  if (count == 0) error->all(FLERR, "Bond dem/interface: no bond type in range {}", arg[0]);
+  const Params p = parse_coeff(lmp, narg, arg);
+  set_coeffs(arg, p, max_link_stretch(p));
 }
 
 // a slipping bar stretches its interface links: allow 50 % (slips beyond that are caught by the
@@ -362,18 +342,3 @@ double BondDEMInterface::single(int type, double /*rsq*/, int i, int j, double &
   return r.e_el;
 }
 
-void BondDEMInterface::write_params(FILE *fp)
-{
-  fwrite(&params[1], sizeof(Params), atom->nbondtypes, fp);
-  fwrite(&setflag[1], sizeof(int), atom->nbondtypes, fp);
-}
-
-void BondDEMInterface::read_params(FILE *fp)
-{
-  if (comm->me == 0) {
-    utils::sfread(FLERR, &params[1], sizeof(Params), atom->nbondtypes, fp, nullptr, error);
-    utils::sfread(FLERR, &setflag[1], sizeof(int), atom->nbondtypes, fp, nullptr, error);
-  }
-  MPI_Bcast(&params[1], sizeof(Params) * atom->nbondtypes, MPI_BYTE, 0, world);
-  MPI_Bcast(&setflag[1], atom->nbondtypes, MPI_INT, 0, world);
-}

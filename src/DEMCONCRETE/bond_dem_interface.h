@@ -11,21 +11,23 @@ BondStyle(dem/interface,BondDEMInterface);
 #ifndef LMP_BOND_DEM_INTERFACE_H
 #define LMP_BOND_DEM_INTERFACE_H
 
-#include "bond_dem_link.h"
+#include "bond_dem_link_typed.h"
 #include "demc/interface_link.h"
 
 #include <vector>
 
 namespace LAMMPS_NS {
 
+struct InterfaceLinkParams {
+  demc::InterfaceParams law;
+  int steel_type;    // atom type of the steel DEs
+};
+
 // Steel-concrete interface link (physics.md 6.3 option B): fib MC2010 bond-slip along the bar,
 // radial compression with a capped bearing stress, radial tension with softening and damage.
-class BondDEMInterface : public BondDEMLink {
+class BondDEMInterface : public BondDEMLinkTyped<InterfaceLinkParams> {
  public:
-  struct Params {
-    demc::InterfaceParams law;
-    int steel_type;    // atom type of the steel DEs
-  };
+  using Params = InterfaceLinkParams;
 
   BondDEMInterface(class LAMMPS *, const char *history_id = "HISTORY_DEM_INTERFACE");
   ~BondDEMInterface() override;
@@ -40,15 +42,11 @@ class BondDEMInterface : public BondDEMLink {
   void unpack_forward_comm(int, int, double *) override;
 
  protected:
-  std::vector<Params> params;
   double **bar;    // per DE, for links_created: bar tangent (3) and sum of interface surfaces
   int nmax_bar;
 
-  void allocate() override;
   void init_history(int type, double *h, double D0, double S) override;
   bool history_intact(int type, const double *h) const override;
-  void write_params(FILE *) override;
-  void read_params(FILE *) override;
   bool is_steel_type(int t) const;
   // bond types that are interface links (all types of this style; dem/link: some)
   virtual bool is_interface_type(int bt) const { return setflag[bt] != 0; }

@@ -42,7 +42,7 @@ static_assert(sizeof(demc::SteelState) == demc::STEEL_STATE_SIZE * sizeof(double
 }    // namespace
 
 BondDEMSteel::BondDEMSteel(LAMMPS *_lmp) :
-    BondDEMLink(_lmp, demc::STEEL_STATE_SIZE, "HISTORY_DEM_STEEL")
+    BondDEMLinkTyped<demc::SteelParams>(_lmp, demc::STEEL_STATE_SIZE, "HISTORY_DEM_STEEL")
 {
   single_extra = 7;
   svector = new double[single_extra];
@@ -51,16 +51,6 @@ BondDEMSteel::BondDEMSteel(LAMMPS *_lmp) :
 BondDEMSteel::~BondDEMSteel()
 {
   delete[] svector;
-  if (allocated) memory->destroy(setflag);
-}
-
-void BondDEMSteel::allocate()
-{
-  allocated = 1;
-  const int np1 = atom->nbondtypes + 1;
-  params.assign(np1, demc::SteelParams{});
-  memory->create(setflag, np1, "bond:setflag");
-  for (int i = 1; i < np1; i++) setflag[i] = 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -117,17 +107,7 @@ demc::SteelParams BondDEMSteel::parse_coeff(LAMMPS *lmp, int narg, char **arg)
 void BondDEMSteel::coeff(int narg, char **arg)
 {
   const demc::SteelParams p = parse_coeff(lmp, narg, arg);
-  if (!allocated) allocate();
-  int ilo, ihi;
-  utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
-  int count = 0;
-  for (int i = ilo; i <= ihi; i++) {
-    params[i] = p;
-    setflag[i] = 1;
-    count++;
-    max_stretch = std::fmax(max_stretch, max_link_stretch(p));
-  }
-  if (count == 0) error->all(FLERR, "Bond dem/steel: no bond type in range {}", arg[0]);
+  set_coeffs(arg, p, max_link_stretch(p));
 }
 
 double BondDEMSteel::max_link_stretch(const demc::SteelParams &p)
@@ -178,18 +158,3 @@ double BondDEMSteel::single(int type, double /*rsq*/, int i, int j, double &ffor
   return r.e_el;
 }
 
-void BondDEMSteel::write_params(FILE *fp)
-{
-  fwrite(&params[1], sizeof(demc::SteelParams), atom->nbondtypes, fp);
-  fwrite(&setflag[1], sizeof(int), atom->nbondtypes, fp);
-}
-
-void BondDEMSteel::read_params(FILE *fp)
-{
-  if (comm->me == 0) {
-    utils::sfread(FLERR, &params[1], sizeof(demc::SteelParams), atom->nbondtypes, fp, nullptr, error);
-    utils::sfread(FLERR, &setflag[1], sizeof(int), atom->nbondtypes, fp, nullptr, error);
-  }
-  MPI_Bcast(&params[1], sizeof(demc::SteelParams) * atom->nbondtypes, MPI_BYTE, 0, world);
-  MPI_Bcast(&setflag[1], atom->nbondtypes, MPI_INT, 0, world);
-}

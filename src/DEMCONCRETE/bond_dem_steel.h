@@ -11,7 +11,7 @@ BondStyle(dem/steel,BondDEMSteel);
 #ifndef LMP_BOND_DEM_STEEL_H
 #define LMP_BOND_DEM_STEEL_H
 
-#include "bond_dem_link.h"
+#include "bond_dem_link_typed.h"
 #include "demc/steel_link.h"
 
 #include <vector>
@@ -20,7 +20,7 @@ namespace LAMMPS_NS {
 
 // Rebar link between consecutive steel DEs of a bar (physics.md 6.2): elasto-plastic axial law
 // on the bar section, Euler-Bernoulli shear, bending and torsion springs, rupture at eps_u.
-class BondDEMSteel : public BondDEMLink {
+class BondDEMSteel : public BondDEMLinkTyped<demc::SteelParams> {
  public:
   BondDEMSteel(class LAMMPS *);
   ~BondDEMSteel() override;
@@ -32,13 +32,8 @@ class BondDEMSteel : public BondDEMLink {
   double single(int, double, int, int, double &) override;
 
  protected:
-  std::vector<demc::SteelParams> params;
-
-  void allocate() override;
   void init_history(int type, double *h, double D0, double S) override;
   bool history_intact(int type, const double *h) const override;
-  void write_params(FILE *) override;
-  void read_params(FILE *) override;
 };
 
 }    // namespace LAMMPS_NS
