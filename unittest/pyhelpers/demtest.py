@@ -4,6 +4,7 @@ import os
 import re
 import subprocess
 
+import demconcrete
 import numpy as np
 from lammps import lammps
 
@@ -38,41 +39,10 @@ def run_lmp(infile, cwd, nprocs=1, variables=None, log="log.lammps", timeout=900
 
 
 def thermo_tables(log):
-    """All thermo tables of a LAMMPS log, each as (column names, 2-D array)."""
-    tables, lines = [], log.splitlines()
-    i = 0
-    while i < len(lines):
-        if lines[i].split()[:1] == ["Step"]:
-            names = lines[i].split()
-            rows = []
-            i += 1
-            while i < len(lines) and not lines[i].startswith("Loop time"):
-                parts = lines[i].split()
-                if len(parts) == len(names):
-                    try:
-                        rows.append([float(x) for x in parts])
-                    except ValueError:
-                        pass
-                i += 1
-            tables.append((names, np.array(rows)))
-        i += 1
-    return tables
+    """All thermo tables of a LAMMPS log text, each as (column names, 2-D array)."""
+    return demconcrete.read_log(log if "\n" in log else log + "\n")
 
 
 def read_local_dump(path):
-    """Rows of a 'dump local' file (all snapshots) as a 2-D array."""
-    rows, skip = [], 0
-    with open(path) as f:
-        for line in f:
-            if line.startswith("ITEM: ENTRIES"):
-                skip = 0
-                continue
-            if line.startswith("ITEM:"):
-                skip = 1
-                continue
-            if skip:
-                continue
-            parts = line.split()
-            if parts:
-                rows.append([float(x) for x in parts])
-    return np.array(rows).reshape(-1, len(rows[0]) if rows else 0)
+    """Rows of a 'dump local' file (all snapshots) as one 2-D array."""
+    return demconcrete.read_breaks(path)
