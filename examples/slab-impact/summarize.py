@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Summary of a slab-impact run (in.slab's results/ folder): results/summary.json with the
 impactor's residual velocity and maximum penetration, links broken by mode, damaged volume,
-scabbing/perforation flags and the energy balance, and PNG maps of the damage on the top and
-bottom faces and in the mid-section (matplotlib, from the last per-DE dump).
+scabbing/perforation flags and the energy balance, PNG maps of the damage on the top and
+bottom faces and in the mid-section (matplotlib, from the last per-DE dump), and report.md, a
+one-page report showing them together.
   usage: summarize.py [results-dir]"""
 import glob
 import json
@@ -68,7 +69,37 @@ def main(res):
         plt.close(fig)
     except ImportError:
         pass
+    write_report(res, summary)
     return summary
+
+
+def write_report(res, s):
+    b = s["links_broken"]
+    lines = [
+        "# Slab impact: summary",
+        "",
+        f"Simulated time {s['time_s'] * 1e3:.2f} ms. Impactor {s['impactor_initial_velocity_m_s']:.1f} m/s -> "
+        f"{s['impactor_residual_velocity_m_s']:.2f} m/s; its centre went down {s['impactor_centre_drop_m'] * 1e3:.1f} mm.",
+        "",
+        "| quantity | value |",
+        "| --- | --- |",
+        f"| links broken in tension / shear / remnants separated | {b['tension']} / {b['shear']} / {b['separated']} |",
+        f"| damaged volume (DEs with damage >= 0.5) | {s['damaged_volume_m3'] * 1e3:.2f} litres |",
+        f"| scabbing (DEs below the slab) | {'yes' if s['scabbing'] else 'no'} |",
+        f"| perforation | {'yes' if s['perforation'] else 'no'} |",
+        f"| energy balance (relative to the impact energy) | {s['energy_balance_relative']:.2e} |",
+        "",
+        "Energy terms at the end (J): " + ", ".join(f"{k} {v:.1f}" for k, v in s["energy_terms_J"].items()) + ".",
+        "",
+        "![damage, bottom face](damage_bottom.png) ![damage, top face](damage_top.png)",
+        "",
+        "![damage, mid-section](damage_section.png)",
+        "",
+        "![impactor velocity](impactor_velocity.png)",
+        "",
+    ]
+    with open(os.path.join(res, "report.md"), "w") as f:
+        f.write("\n".join(lines))
 
 
 if __name__ == "__main__":

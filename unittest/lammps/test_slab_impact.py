@@ -23,7 +23,7 @@ def test_reduced_slab_impact(tmp_path):
                          capture_output=True, text=True)
     s = json.load(open(res / "summary.json"))
     assert json.loads(out.stdout) == s
-    for f in ("timeseries.txt", "breaks.dump", "summary.json", "damage_top.png", "damage_bottom.png",
+    for f in ("timeseries.txt", "breaks.dump", "summary.json", "report.md", "damage_top.png", "damage_bottom.png",
               "damage_section.png", "impactor_velocity.png"):
         assert (res / f).stat().st_size > 0, f
     assert s["impactor_initial_velocity_m_s"] == -20.0
