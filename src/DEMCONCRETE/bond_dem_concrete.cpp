@@ -6,6 +6,8 @@
 
 #include "bond_dem_concrete.h"
 
+#include "dem_link_laws.h"
+
 #include "comm.h"
 #include "demc/macro_micro.h"
 #include "domain.h"
@@ -18,30 +20,6 @@
 using namespace LAMMPS_NS;
 using namespace DEMC;
 
-namespace {
-// the law as BondDEMLink::compute_links sees it
-struct ConcreteLaw {
-  using Params = demc::ConcreteParams;
-  using State = demc::LinkState;
-  static demc::LinkResult step(const Params &p, const demc::PairKin &k, State &s, double dt, int,
-                               int)
-  {
-    return demc::concrete_link_step(p, k, s, dt);
-  }
-  static int state_class(const Params &p, const State &s)
-  {
-    if (s.status == demc::LINK_REMNANT) return CNT_REMNANT;
-    return s.dmax > p.T / p.E * s.D0 ? CNT_SOFTENING : CNT_INTACT;
-  }
-  static void tally(double **acc, int i1, int i2, int nlocal, const demc::LinkResult &r)
-  {
-    tally_pair(acc, ACC_WFRAC, i1, i2, nlocal, r.w_frac);
-    tally_pair(acc, ACC_WFRIC, i1, i2, nlocal, r.w_fric);
-  }
-};
-static_assert(sizeof(demc::LinkState) == demc::LINK_STATE_SIZE * sizeof(double),
-              "LinkState must be the bond history layout");
-}    // namespace
 
 BondDEMConcrete::BondDEMConcrete(LAMMPS *_lmp) :
     BondDEMLinkTyped<demc::ConcreteParams>(_lmp, demc::LINK_STATE_SIZE, "HISTORY_DEM_CONCRETE")
@@ -77,7 +55,7 @@ void BondDEMConcrete::init_history(int, double *h, double D0, double S)
 
 bool BondDEMConcrete::history_intact(int, const double *h) const
 {
-  return h[3] == demc::LINK_INTACT;
+  return ConcreteLaw::intact(*reinterpret_cast<const demc::LinkState *>(h));
 }
 
 /* ----------------------------------------------------------------------
@@ -221,25 +199,6 @@ void BondDEMConcrete::coeff(int narg, char **arg)
 
 double BondDEMConcrete::single(int type, double /*rsq*/, int i, int j, double &fforce)
 {
-  fforce = 0.0;
-  for (int k = 0; k < single_extra; k++) svector[k] = 0.0;
-  if (type <= 0) return 0.0;
-  demc::LinkState st;
-  if (history_of(i, j, reinterpret_cast<double *>(&st)) < 0) return 0.0;
-  const demc::ConcreteParams &p = params[type];
-  demc::PairKin kin = gather_kin(atom->x, atom->v, atom->omega, atom->radius, i, j);
-  // compute bond/local may hand over any image of the partner
-  domain->minimum_image(kin.d.x, kin.d.y, kin.d.z);
-  const demc::LinkResult r = demc::concrete_link_step(p, kin, st, 0.0);
-  svector[0] = st.D0;
-  svector[1] = st.S;
-  svector[2] = r.delta;
-  svector[3] = r.damage;
-  svector[4] = st.status == demc::LINK_REMNANT ? 2.0 : (st.dmax > p.T / p.E * st.D0 ? 1.0 : 0.0);
-  svector[5] = r.Fn;
-  svector[6] = demc::norm(st.Fs);
-  // LAMMPS convention: force on i = (x_i - x_j) * fforce
-  fforce = r.Fn / (r.delta + st.D0);
-  return r.e_el;
+  return single_link<ConcreteLaw>(type, i, j, fforce, params[type > 0 ? type : 0]);
 }
 

@@ -18,40 +18,6 @@
 using namespace LAMMPS_NS;
 using namespace DEMC;
 
-namespace {
-// the interface result with the rotational stiffness fields compute_links expects
-struct InterfaceOut : demc::InterfaceResult {
-  double Kr, Ktw;
-};
-struct InterfaceLaw {
-  using Params = BondDEMInterface::Params;
-  using State = demc::InterfaceState;
-  static InterfaceOut step(const Params &p, const demc::PairKin &k, State &s, double dt, int itype,
-                           int jtype)
-  {
-    InterfaceOut r;
-    static_cast<demc::InterfaceResult &>(r) =
-        demc::interface_link_step(p.law, k, s, jtype == p.steel_type && itype != p.steel_type, dt);
-    // the radial force's torque on the steel DE: a^2 K_n (harmlessly added to both DEs)
-    r.Kr = r.Kr_steel;
-    r.Ktw = 0.0;
-    return r;
-  }
-  static int state_class(const Params &p, const State &s)
-  {
-    if (s.status == demc::LINK_REMNANT) return CNT_REMNANT;
-    const double del_el = p.law.T / p.law.E * s.D0;
-    return s.dmax > del_el ? CNT_SOFTENING : CNT_INTACT;
-  }
-  static void tally(double **acc, int i1, int i2, int nlocal, const InterfaceOut &r)
-  {
-    tally_pair(acc, ACC_WFRAC, i1, i2, nlocal, r.w_frac);
-    tally_pair(acc, ACC_WFRIC, i1, i2, nlocal, r.w_fric);
-  }
-};
-static_assert(sizeof(demc::InterfaceState) == demc::INTERFACE_STATE_SIZE * sizeof(double),
-              "InterfaceState must be the bond history layout");
-}    // namespace
 
 BondDEMInterface::BondDEMInterface(LAMMPS *_lmp, const char *history_id) :
     BondDEMLinkTyped<InterfaceLinkParams>(_lmp, demc::INTERFACE_STATE_SIZE, history_id), bar(nullptr),
@@ -211,7 +177,7 @@ void BondDEMInterface::init_history(int, double *h, double D0, double S)
 
 bool BondDEMInterface::history_intact(int, const double *h) const
 {
-  return h[6] == demc::LINK_INTACT;
+  return InterfaceLaw::intact(*reinterpret_cast<const demc::InterfaceState *>(h));
 }
 
 /* ----------------------------------------------------------------------
@@ -314,31 +280,9 @@ void BondDEMInterface::unpack_forward_comm(int n, int first, double *buf)
     for (int d = 0; d < 4; d++) bar[i][d] = buf[k++];
 }
 
-/* ----------------------------------------------------------------------
-   compute bond/local: b1 D0, b2 slip along the bar, b3 bond stress, b4 radial opening,
-   b5 state (0 intact, 1 softening), b6 radial force (compression > 0), b7 bond force
-------------------------------------------------------------------------- */
-
+// compute bond/local b1..b7: see InterfaceLaw::local (dem_link_laws.h)
 double BondDEMInterface::single(int type, double /*rsq*/, int i, int j, double &fforce)
 {
-  fforce = 0.0;
-  for (int k = 0; k < single_extra; k++) svector[k] = 0.0;
-  if (type <= 0) return 0.0;
-  demc::InterfaceState st;
-  if (history_of(i, j, reinterpret_cast<double *>(&st)) < 0 || st.w == 0.0) return 0.0;
-  demc::PairKin kin = gather_kin(atom->x, atom->v, atom->omega, atom->radius, i, j);
-  domain->minimum_image(kin.d.x, kin.d.y, kin.d.z);
-  const Params &p = params[type];
-  const int steel_is_j = atom->type[j] == p.steel_type && atom->type[i] != p.steel_type;
-  const demc::InterfaceResult r = demc::interface_link_step(p.law, kin, st, steel_is_j, 0.0);
-  svector[0] = st.D0;
-  svector[1] = r.slip;
-  svector[2] = r.tau;
-  svector[3] = r.delta;
-  svector[4] = st.dmax > p.law.T / p.law.E * st.D0 ? 1.0 : 0.0;
-  svector[5] = r.Fn;
-  svector[6] = r.Fb;
-  fforce = r.Fn / demc::norm(kin.d);
-  return r.e_el;
+  return single_link<InterfaceLaw>(type, i, j, fforce, params[type > 0 ? type : 0]);
 }
 

@@ -12,16 +12,12 @@ BondStyle(dem/interface,BondDEMInterface);
 #define LMP_BOND_DEM_INTERFACE_H
 
 #include "bond_dem_link_typed.h"
+#include "dem_link_laws.h"
 #include "demc/interface_link.h"
 
 #include <vector>
 
 namespace LAMMPS_NS {
-
-struct InterfaceLinkParams {
-  demc::InterfaceParams law;
-  int steel_type;    // atom type of the steel DEs
-};
 
 // Steel-concrete interface link (physics.md 6.3 option B): fib MC2010 bond-slip along the bar,
 // radial compression with a capped bearing stress, radial tension with softening and damage.

@@ -26,6 +26,7 @@ BondDEMLink::BondDEMLink(LAMMPS *_lmp, int nhist, const char *history_id) :
 {
   partial_flag = 1;
   writedata = 0;
+  if (nhist > MAX_HISTORY) error->all(FLERR, "DEMCONCRETE: link history of {} values exceeds {}", nhist, MAX_HISTORY);
   nhistory = nhist;
   update_flag = 1;
   id_fix_bond_history = utils::strdup(history_id);

@@ -13,6 +13,7 @@
 #include "bond_bpm.h"
 #include "dem_common.h"
 #include "dem_link_style.h"
+#include "domain.h"
 #include "fix_bond_history.h"
 #include "fix_dem_timestep.h"
 #include "fix_store_local.h"
@@ -28,6 +29,8 @@ namespace LAMMPS_NS {
 
 class BondDEMLink : public BondBPM, public DEMC::LinkStyle {
  public:
+  static constexpr int MAX_HISTORY = 16;    // the largest law state (interface link)
+
   BondDEMLink(class LAMMPS *, int nhist, const char *history_id);
   ~BondDEMLink() override;
   void settings(int, char **) override;
@@ -78,6 +81,23 @@ class BondDEMLink : public BondBPM, public DEMC::LinkStyle {
        void tally(double **acc, int i1, int i2, int nlocal, const Result &).
      Result must have F, Ti, Tj, Kn, Ks, Kr, Ktw, li, lj, n, e_el, event, removed.
   ------------------------------------------------------------------------- */
+  // compute bond/local values of the link i-j of this type through Law::local (see
+  // dem_link_laws.h), from the current history and the closest image of the partner
+  template <class Law>
+  double single_link(int type, int i, int j, double &fforce, const typename Law::Params &p)
+  {
+    fforce = 0.0;
+    for (int k = 0; k < single_extra; k++) svector[k] = 0.0;
+    if (type <= 0) return 0.0;
+    double h[MAX_HISTORY];
+    if (history_of(i, j, h) < 0) return 0.0;
+    typename Law::State st;
+    std::memcpy(&st, h, sizeof(st));
+    demc::PairKin kin = DEMC::gather_kin(atom->x, atom->v, atom->omega, atom->radius, i, j);
+    domain->minimum_image(kin.d.x, kin.d.y, kin.d.z);
+    return Law::local(p, kin, st, atom->type[i], atom->type[j], svector, fforce);
+  }
+
   template <class Law>
   void compute_links(int eflag, int vflag, const typename Law::Params *params)
   {

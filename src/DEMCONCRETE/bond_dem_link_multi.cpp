@@ -6,6 +6,8 @@
 
 #include "bond_dem_link_multi.h"
 
+#include "dem_link_laws.h"
+
 #include "bond_dem_concrete.h"
 #include "bond_dem_steel.h"
 #include "comm.h"
@@ -34,29 +36,32 @@ struct MultiResult {
   int event, removed;
 };
 
-template <class R> void copy_common(MultiResult &m, const R &r)
+// the fields compute_links needs, from any law's result
+template <class R> MultiResult common(const R &r, double Kr, double Ktw)
 {
+  MultiResult m{};
   m.F = r.F;
   m.Ti = r.Ti;
   m.Tj = r.Tj;
   m.n = r.n;
   m.Kn = r.Kn;
   m.Ks = r.Ks;
+  m.Kr = Kr;
+  m.Ktw = Ktw;
   m.li = r.li;
   m.lj = r.lj;
   m.e_el = r.e_el;
   m.event = r.event;
   m.removed = r.removed;
+  return m;
 }
 
-// run law State of the first sizeof(State) doubles of the history
-template <class State, class Step> auto with_state(MultiState &s, Step step)
+// a law's State from the first doubles of the dem/link history
+template <class State> State state_of(const MultiState &s)
 {
   State st;
   std::memcpy(&st, s.h, sizeof(State));
-  auto r = step(st);
-  std::memcpy(s.h, &st, sizeof(State));
-  return r;
+  return st;
 }
 
 struct MultiLaw {
@@ -65,31 +70,26 @@ struct MultiLaw {
   static MultiResult step(const Params &p, const demc::PairKin &k, State &s, double dt, int itype,
                           int jtype)
   {
-    MultiResult m{};
+    MultiResult m;
     if (p.law == Multi::LAW_CONCRETE) {
-      auto r = with_state<demc::LinkState>(s, [&](demc::LinkState &st) {
-        return demc::concrete_link_step(p.concrete, k, st, dt);
-      });
-      copy_common(m, r);
-      m.Kr = r.Kr;
-      m.Ktw = r.Ktw;
+      auto st = state_of<ConcreteLaw::State>(s);
+      const auto r = ConcreteLaw::step(p.concrete, k, st, dt, itype, jtype);
+      std::memcpy(s.h, &st, sizeof(st));
+      m = common(r, r.Kr, r.Ktw);
       m.w_frac = r.w_frac;
       m.w_fric = r.w_fric;
     } else if (p.law == Multi::LAW_STEEL) {
-      auto r = with_state<demc::SteelState>(
-          s, [&](demc::SteelState &st) { return demc::steel_link_step(p.steel, k, st, dt); });
-      copy_common(m, r);
-      m.Kr = r.Kr;
-      m.Ktw = r.Ktw;
+      auto st = state_of<SteelLaw::State>(s);
+      const auto r = SteelLaw::step(p.steel, k, st, dt, itype, jtype);
+      std::memcpy(s.h, &st, sizeof(st));
+      m = common(r, r.Kr, r.Ktw);
       m.w_frac = r.w_frac;
       m.w_plast = r.w_plast;
     } else {
-      const int steel_is_j = jtype == p.iface.steel_type && itype != p.iface.steel_type;
-      auto r = with_state<demc::InterfaceState>(s, [&](demc::InterfaceState &st) {
-        return demc::interface_link_step(p.iface.law, k, st, steel_is_j, dt);
-      });
-      copy_common(m, r);
-      m.Kr = r.Kr_steel;
+      auto st = state_of<InterfaceLaw::State>(s);
+      const auto r = InterfaceLaw::step(p.iface, k, st, dt, itype, jtype);
+      std::memcpy(s.h, &st, sizeof(st));
+      m = common(r, r.Kr, r.Ktw);
       m.w_frac = r.w_frac;
       m.w_fric = r.w_fric;
     }
@@ -97,13 +97,10 @@ struct MultiLaw {
   }
   static int state_class(const Params &p, const State &s)
   {
-    if (p.law == Multi::LAW_CONCRETE) {
-      if (s.h[3] == demc::LINK_REMNANT) return CNT_REMNANT;
-      return s.h[2] > p.concrete.T / p.concrete.E * s.h[0] ? CNT_SOFTENING : CNT_INTACT;
-    }
-    if (p.law == Multi::LAW_STEEL) return s.h[1] != 0.0 ? CNT_SOFTENING : CNT_INTACT;
-    if (s.h[6] == demc::LINK_REMNANT) return CNT_REMNANT;
-    return s.h[5] > p.iface.law.T / p.iface.law.E * s.h[0] ? CNT_SOFTENING : CNT_INTACT;
+    if (p.law == Multi::LAW_CONCRETE)
+      return ConcreteLaw::state_class(p.concrete, state_of<ConcreteLaw::State>(s));
+    if (p.law == Multi::LAW_STEEL) return SteelLaw::state_class(p.steel, state_of<SteelLaw::State>(s));
+    return InterfaceLaw::state_class(p.iface, state_of<InterfaceLaw::State>(s));
   }
   static void tally(double **acc, int i1, int i2, int nlocal, const MultiResult &r)
   {
@@ -187,9 +184,12 @@ void BondDEMLinkMulti::init_history(int type, double *h, double D0, double S)
 
 bool BondDEMLinkMulti::history_intact(int type, const double *h) const
 {
+  MultiState s;
+  std::memcpy(s.h, h, sizeof(s.h));
   const int law = mparams[type].law;
-  if (law == LAW_INTERFACE) return h[6] == demc::LINK_INTACT;
-  return h[3] == demc::LINK_INTACT;
+  if (law == LAW_CONCRETE) return ConcreteLaw::intact(state_of<ConcreteLaw::State>(s));
+  if (law == LAW_STEEL) return SteelLaw::intact(state_of<SteelLaw::State>(s));
+  return InterfaceLaw::intact(state_of<InterfaceLaw::State>(s));
 }
 
 /* ----------------------------------------------------------------------
@@ -198,44 +198,10 @@ bool BondDEMLinkMulti::history_intact(int type, const double *h) const
 
 double BondDEMLinkMulti::single(int type, double /*rsq*/, int i, int j, double &fforce)
 {
-  fforce = 0.0;
-  for (int k = 0; k < single_extra; k++) svector[k] = 0.0;
-  if (type <= 0) return 0.0;
-  MultiState st;
-  if (history_of(i, j, st.h) < 0) return 0.0;
-  demc::PairKin kin = gather_kin(atom->x, atom->v, atom->omega, atom->radius, i, j);
-  domain->minimum_image(kin.d.x, kin.d.y, kin.d.z);
-  const MultiParams &p = mparams[type];
-  const double D = demc::norm(kin.d);
-  if (p.law == LAW_CONCRETE) {
-    demc::LinkState s;
-    std::memcpy(&s, st.h, sizeof(s));
-    const auto r = demc::concrete_link_step(p.concrete, kin, s, 0.0);
-    const double v[7] = {s.D0, s.S, r.delta, r.damage, (double) MultiLaw::state_class(p, st),
-                         r.Fn, demc::norm(s.Fs)};
-    std::memcpy(svector, v, sizeof(v));
-    fforce = r.Fn / D;
-    return r.e_el;
-  }
-  if (p.law == LAW_STEEL) {
-    demc::SteelState s;
-    std::memcpy(&s, st.h, sizeof(s));
-    const auto r = demc::steel_link_step(p.steel, kin, s, 0.0);
-    const double v[7] = {s.L0, r.strain, r.stress, s.eps_p, s.eps_p != 0.0 ? 1.0 : 0.0, r.Fn,
-                         demc::norm(s.Mb)};
-    std::memcpy(svector, v, sizeof(v));
-    fforce = r.Fn / D;
-    return r.e_el;
-  }
-  demc::InterfaceState s;
-  std::memcpy(&s, st.h, sizeof(s));
-  if (s.w == 0.0) return 0.0;
-  const int steel_is_j = atom->type[j] == p.iface.steel_type && atom->type[i] != p.iface.steel_type;
-  const auto r = demc::interface_link_step(p.iface.law, kin, s, steel_is_j, 0.0);
-  const double v[7] = {s.D0, r.slip, r.tau, r.delta, (double) MultiLaw::state_class(p, st), r.Fn, r.Fb};
-  std::memcpy(svector, v, sizeof(v));
-  fforce = r.Fn / D;
-  return r.e_el;
+  const MultiParams &p = mparams[type > 0 ? type : 0];
+  if (p.law == LAW_CONCRETE) return single_link<ConcreteLaw>(type, i, j, fforce, p.concrete);
+  if (p.law == LAW_STEEL) return single_link<SteelLaw>(type, i, j, fforce, p.steel);
+  return single_link<InterfaceLaw>(type, i, j, fforce, p.iface);
 }
 
 void BondDEMLinkMulti::write_params(FILE *fp)

@@ -6,6 +6,8 @@
 
 #include "bond_dem_steel.h"
 
+#include "dem_link_laws.h"
+
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -17,29 +19,6 @@
 using namespace LAMMPS_NS;
 using namespace DEMC;
 
-namespace {
-struct SteelLaw {
-  using Params = demc::SteelParams;
-  using State = demc::SteelState;
-  static demc::SteelResult step(const Params &p, const demc::PairKin &k, State &s, double dt, int,
-                                int)
-  {
-    return demc::steel_link_step(p, k, s, dt);
-  }
-  // a bar link that has yielded counts as "softening" (no longer elastic)
-  static int state_class(const Params &, const State &s)
-  {
-    return s.eps_p != 0.0 ? CNT_SOFTENING : CNT_INTACT;
-  }
-  static void tally(double **acc, int i1, int i2, int nlocal, const demc::SteelResult &r)
-  {
-    tally_pair(acc, ACC_WPLAST, i1, i2, nlocal, r.w_plast);
-    tally_pair(acc, ACC_WFRAC, i1, i2, nlocal, r.w_frac);
-  }
-};
-static_assert(sizeof(demc::SteelState) == demc::STEEL_STATE_SIZE * sizeof(double),
-              "SteelState must be the bond history layout");
-}    // namespace
 
 BondDEMSteel::BondDEMSteel(LAMMPS *_lmp) :
     BondDEMLinkTyped<demc::SteelParams>(_lmp, demc::STEEL_STATE_SIZE, "HISTORY_DEM_STEEL")
@@ -129,32 +108,12 @@ void BondDEMSteel::init_history(int, double *h, double D0, double /*S*/)
 
 bool BondDEMSteel::history_intact(int, const double *h) const
 {
-  return h[3] == demc::LINK_INTACT;
+  return SteelLaw::intact(*reinterpret_cast<const demc::SteelState *>(h));
 }
 
-/* ----------------------------------------------------------------------
-   compute bond/local: b1 L0, b2 axial strain, b3 axial stress (tension > 0), b4 plastic strain,
-   b5 state (0 elastic, 1 yielded), b6 axial force (compression > 0), b7 |bending moment|
-------------------------------------------------------------------------- */
-
+// compute bond/local b1..b7: see SteelLaw::local (dem_link_laws.h)
 double BondDEMSteel::single(int type, double /*rsq*/, int i, int j, double &fforce)
 {
-  fforce = 0.0;
-  for (int k = 0; k < single_extra; k++) svector[k] = 0.0;
-  if (type <= 0) return 0.0;
-  demc::SteelState st;
-  if (history_of(i, j, reinterpret_cast<double *>(&st)) < 0) return 0.0;
-  demc::PairKin kin = gather_kin(atom->x, atom->v, atom->omega, atom->radius, i, j);
-  domain->minimum_image(kin.d.x, kin.d.y, kin.d.z);
-  const demc::SteelResult r = demc::steel_link_step(params[type], kin, st, 0.0);
-  svector[0] = st.L0;
-  svector[1] = r.strain;
-  svector[2] = r.stress;
-  svector[3] = st.eps_p;
-  svector[4] = st.eps_p != 0.0 ? 1.0 : 0.0;
-  svector[5] = r.Fn;
-  svector[6] = demc::norm(st.Mb);
-  fforce = r.Fn / (st.L0 * (1.0 + r.strain));
-  return r.e_el;
+  return single_link<SteelLaw>(type, i, j, fforce, params[type > 0 ? type : 0]);
 }
 
