@@ -1,0 +1,207 @@
+"""Identification of the local parameters of the concrete link law from macroscopic targets
+(physics.md section 9), on the user's packing, with the virtual tests of virtual_tests.py.
+
+1. Elastic fit: quasi-static compressions with unbreakable links for several r_s = K_s/K_n at a
+   fixed E_mu; E and nu from the gauge displacement field; least-squares fit of the Hentz
+   constants a, b, c in nu = (1 - r_s)/(a + r_s), E = E_mu (b + c r_s)/(a + r_s).
+2. Strength and softening: from the fitted constants, the macro E, nu of the targets; then
+   alternate direct tension (sigma_t, G_f) and compression (sigma_c, E, nu) and update
+   T (sigma_t roughly proportional to T), C0 (secant in log space on sigma_c),
+   zeta (G_f proportional to (1+zeta) T^2 / E_mu, physics.md section 3) and small corrections of
+   the input E and nu (the pre-peak damage of the strength tests lowers the secant E and moves
+   nu), until every quantity is within its tolerance. phi_i, phi_c and gamma are fixed inputs.
+
+    from demconcrete.identify import identify, C30_37
+    result = identify("prism_1.data", C30_37, workdir="calib")
+    result["params"], result["achieved"]
+
+The command-line interface is python -m demconcrete.calibrate (calibrate.py).
+"""
+import json
+import math
+import os
+
+import numpy as np
+
+from . import virtual_tests as vt
+
+
+def mc2010_targets(fck, nu=0.2, density=2400.0):
+    """fib Model Code 2010 mean values from fck [MPa] (validation.md 1a.1): E [Pa], nu,
+    sigma_c = fcm, sigma_t = fctm [Pa], G_f [J/m^2], density [kg/m^3]."""
+    fcm = fck + 8.0
+    fctm = 0.3 * fck ** (2.0 / 3.0) if fck <= 50 else 2.12 * math.log(1 + fcm / 10)
+    return {"E": 21.5e9 * (fcm / 10.0) ** (1.0 / 3.0), "nu": nu, "sigma_c": fcm * 1e6,
+            "sigma_t": fctm * 1e6, "Gf": 73.0 * fcm ** 0.18, "density": density}
+
+
+C30_37 = mc2010_targets(30)
+
+# Tolerances of the identification (relative; nu absolute). Tighter than what the C30/37 set
+# must show on a fresh packing (5 %, G_f 15 %), to leave room for the packing scatter.
+TOLERANCES = {"E": 0.02, "nu": 0.006, "sigma_c": 0.02, "sigma_t": 0.02, "Gf": 0.05}
+
+
+def fit_hentz(rs, E_over_Emu, nu):
+    """Least-squares Hentz constants from measured (r_s, E/E_mu, nu):
+    nu (a + r_s) = 1 - r_s  ->  a;   (E/E_mu)(a + r_s) = b + c r_s  ->  b, c."""
+    rs = np.asarray(rs, float)
+    e = np.asarray(E_over_Emu, float)
+    nu = np.asarray(nu, float)
+    a = float(np.sum(nu * (1 - rs - nu * rs)) / np.sum(nu * nu))
+    A = np.vstack([np.ones_like(rs), rs]).T
+    b, c = np.linalg.lstsq(A, e * (a + rs), rcond=None)[0]
+    return float(a), float(b), float(c)
+
+
+def elastic_fit(data, workdir, rs_values=(0.05, 0.2, 0.4, 0.7, 1.0), E_mu=30e9, gamma=1.35,
+                steps=1200, log=print):
+    """Elastic compressions with unbreakable links; returns the fitted (a, b, c) and the runs."""
+    runs = []
+    for rs in rs_values:
+        p = os.path.join(workdir, f"elastic_rs{rs:g}.in")
+        # T and C0 so large that no link softens or breaks at the strains reached
+        vt.write_micro_params(p, E_mu, rs, 1e12, 1e12, 0, 30, 0, gamma=gamma,
+                              header="elastic fit run (unbreakable links)")
+        r = vt.run_test("compression", data, p, os.path.join(workdir, f"elastic_rs{rs:g}"),
+                        max_steps=steps, stop=0.0)
+        # fit over the second half of the loading (the first half holds the start-up transient)
+        c = r["curve"]
+        n = len(c["stress"])
+        h = slice(n // 2, n)
+        ea = np.array(c["eps_axial"])[h]
+        el = np.array(c["eps_lateral"])[h]
+        s = np.array(c["stress"])[h]
+        E = float(vt._fit(-ea, s))
+        nu = float(-vt._fit(ea, el))
+        runs.append({"rs": rs, "E": E, "nu": nu, "E_over_Emu": E / E_mu})
+        log(f"elastic rs {rs:g}: E/E_mu {E / E_mu:.4f} nu {nu:.4f}")
+    a, b, c = fit_hentz([r["rs"] for r in runs], [r["E_over_Emu"] for r in runs],
+                        [r["nu"] for r in runs])
+    log(f"Hentz constants on this packing: a {a:.4f} b {b:.4f} c {c:.4f}")
+    return (a, b, c), runs
+
+
+def _measure(data, params, workdir, tag, log, rates=None):
+    """Tension and compression on one packing, or on each of a list of packings (the measured
+    values are then the means, the runs those of the first packing)."""
+    if isinstance(data, (list, tuple)):
+        ms = [_measure(d, params, workdir, f"{tag}_{k}", log, rates) for k, d in enumerate(data)]
+        m = {k: float(np.mean([x[0][k] for x in ms])) for k in ms[0][0]}
+        m["per_packing"] = [x[0] for x in ms]
+        return m, ms[0][1], ms[0][2]
+    rates = rates or {}
+    t = vt.run_test("tension", data, params, os.path.join(workdir, f"tension_{tag}"),
+                    rate=rates.get("tension"))
+    c = vt.run_test("compression", data, params, os.path.join(workdir, f"compression_{tag}"),
+                    rate=rates.get("compression"))
+    ca = vt.analyse(c, lo=0.1, hi=0.4)    # E, nu: secant range 10-40 % of fc (EN 12390-13 like)
+    m = {"E": ca["E"], "nu": ca["nu"], "sigma_c": c["peak"], "sigma_t": t["peak"],
+         "Gf": t["Gf_links"], "Gf_curve": t["Gf"], "E_tension": t["E"]}
+    return m, t, c
+
+
+def errors(measured, targets):
+    out = {}
+    for k, tol in TOLERANCES.items():
+        if k == "nu":
+            out[k] = measured[k] - targets[k]
+        else:
+            out[k] = measured[k] / targets[k] - 1.0
+    return out
+
+
+def converged(err):
+    return all(abs(err[k]) <= TOLERANCES[k] for k in TOLERANCES)
+
+
+def identify(data, targets, workdir, phi_i=20.0, phi_c=30.0, gamma=1.35, start=None,
+             hentz=None, max_iter=12, log=print):
+    """Identify (E, nu input with fitted a, b, c; T, C0, zeta) for the targets on a packing.
+
+    Returns a dict: hentz constants, elastic runs, the iteration history, the final parameters
+    (keyword arguments of virtual_tests.write_params), achieved values and errors."""
+    os.makedirs(workdir, exist_ok=True)
+    if hentz is None:
+        hentz, elastic = elastic_fit(data[0] if isinstance(data, (list, tuple)) else data,
+                                     workdir, gamma=gamma, log=log)
+    else:
+        elastic = []
+    a = hentz[0]
+    # unknowns x (log space except nu) and residuals r of the targets, Broyden iteration from a
+    # physically guessed Jacobian (see the module docstring and doc/calibration.rst)
+    lch_t = targets["E"] * targets["Gf"] / targets["sigma_t"] ** 2
+    ratio_t = targets["sigma_c"] / targets["sigma_t"]
+    # start: what the C30/37 identification at R = 7-14 mm needed (doc/calibration.rst):
+    # a local T well below sigma_t (ductile links redistribute), C0/T about 14, large zeta
+    p = {"E": 1.054 * targets["E"], "nu": 0.4 * targets["nu"], "T": 0.269 * targets["sigma_t"],
+         "C0": 3.79 * targets["sigma_t"], "phi_i": phi_i, "phi_c": phi_c, "zeta": 60.0,
+         "hentz": tuple(hentz), "gamma": gamma}
+    if start:
+        p.update(start)
+
+    def to_x(q):
+        return np.array([math.log(q["E"]), q["nu"], math.log(q["T"]), math.log(1 + q["zeta"]),
+                         math.log(q["C0"] / q["T"])])
+
+    def from_x(x, q):
+        q = dict(q)
+        q["E"], q["nu"], q["T"] = math.exp(x[0]), float(x[1]), math.exp(x[2])
+        q["zeta"] = max(math.exp(x[3]) - 1.0, 0.0)
+        q["C0"] = q["T"] * math.exp(x[4])
+        return q
+
+    def resid(m):
+        return np.array([math.log(m["E"] / targets["E"]), m["nu"] - targets["nu"],
+                         math.log(m["sigma_t"] / targets["sigma_t"]),
+                         math.log(m["E"] * m["Gf"] / m["sigma_t"] ** 2 / lch_t),
+                         math.log(m["sigma_c"] / m["sigma_t"] / ratio_t)])
+
+    # d r / d x: rows E, nu, sigma_t, l_ch, sigma_c/sigma_t; columns ln E_in, nu_in, ln T,
+    # ln(1+zeta), ln(C0/T). At fixed zeta and C0/T the tension and compression responses are
+    # homogeneous of degree 1 in T (the link laws are), hence the zeros in the ln T column.
+    J = np.array([[1.0, 0.0, 0.0, -0.02, 0.0],
+                  [0.0, 1.0, 0.0, 0.03, 0.03],
+                  [0.0, 0.0, 1.0, 0.33, 0.05],
+                  [0.0, 0.0, 0.0, 0.27, 0.5],
+                  [0.0, 0.0, 0.0, -0.2, 0.5]])
+    lim = np.array([0.2, 0.08, 0.7, 0.8, 0.6])
+    history = []
+    best = None
+    x_prev = r_prev = None
+    for it in range(max_iter):
+        pf = os.path.join(workdir, f"params_{it}.in")
+        vt.write_params(pf, **p)
+        m, t, c = _measure(data, pf, workdir, it, log)
+        err = errors(m, targets)
+        score = max(abs(err[k]) / TOLERANCES[k] for k in TOLERANCES)
+        history.append({"iteration": it, "params": dict(p), "measured": m, "errors": err})
+        log(f"iteration {it}: E {p['E']:.4g} nu {p['nu']:.4f} T {p['T']:.4g} C0 {p['C0']:.4g} "
+            f"zeta {p['zeta']:.3f} | " + " ".join(
+                f"{k} {100 * err[k]:+.1f}%" if k != "nu" else f"nu {err[k]:+.4f}"
+                for k in TOLERANCES))
+        if best is None or score < best[0]:
+            best = (score, it, dict(p), m, err, t, c)
+        if converged(err):
+            break
+        x, r = to_x(p), resid(m)
+        if x_prev is not None:
+            dx, dr = x - x_prev, r - r_prev
+            if np.dot(dx, dx) > 0:
+                J = J + np.outer(dr - J @ dx, dx) / np.dot(dx, dx)   # Broyden's good update
+        step = -np.linalg.solve(J, r)
+        scale = np.max(np.abs(step) / lim)
+        if scale > 1:
+            step /= scale
+        x_new = x + step
+        x_new[1] = min(max(x_new[1], 0.0), 0.95 / a)
+        x_prev, r_prev = x, r
+        p = from_x(x_new, p)
+    score, it, p, m, err, t, c = best
+    result = {"targets": targets, "hentz": list(hentz), "elastic_runs": elastic,
+              "history": history, "best_iteration": it, "params": p, "achieved": m,
+              "errors": err, "converged": converged(err),
+              "tension_run": t["data"], "compression_run": c["data"]}
+    with open(os.path.join(workdir, "identification.json"), "w") as f:
+        json.dump(result, f, indent=1)
+    return result

@@ -1,0 +1,56 @@
+"""The virtual material test scripts of examples/calibration (issue 5): they run with lmp as
+they are, and the quasi-static check of physics.md section 9 (halving the loading rate changes
+the compressive peak by less than 3 %) holds for the C30/37 set at the calibration rate."""
+import os
+import shutil
+
+import pytest
+from demtest import EXAMPLES, run_lmp, thermo_tables
+
+from demconcrete import virtual_tests as vt
+from demconcrete.specimen import generate
+
+BUILD = os.environ.get("DEMC_BUILD")
+PROG = os.path.join(BUILD, "dem_specimen") if BUILD else None
+PARAMS = os.path.join(EXAMPLES, "common", "c30_37.in")
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory):
+    d = tmp_path_factory.mktemp("vt")
+    for f in ("specimen.in", "platens.in", "outputs.in", "in.compression", "in.tension", "in.brazilian"):
+        shutil.copy(os.path.join(EXAMPLES, "calibration", f), d)
+    generate(str(d / "disc_1.data"), "cylinder", (0.3, 0.1), rmin=0.007, rmax=0.014, seed=1,
+             gamma=1.35, program=PROG)
+    generate(str(d / "prism_1.data"), "box", (0.2, 0.2, 0.4), rmin=0.007, rmax=0.014, seed=1,
+             gamma=1.35, program=PROG)
+    return d
+
+
+def test_brazilian_script_runs_with_lmp(workdir):
+    log = run_lmp("in.brazilian", str(workdir), variables={"params": PARAMS, "steps": 1200,
+                                                           "thermo_every": 200})
+    names, t = thermo_tables(log)[-1]
+    s = t[:, names.index("v_stress")]
+    # elastic loading of the disc: the splitting stress rises monotonically, no link broken yet
+    # at 1200 steps (closing 1200 * 1.3 us * 0.05/s = 8e-5 of the diameter; a contact-strip
+    # loaded disc gives sigma_sp of order E * closing / (10 D) = 0.27 MPa, measured 0.28)
+    assert s[-1] > 0.15e6
+    assert all(b > a for a, b in zip(s[1:-1], s[2:]))
+
+
+@pytest.mark.parametrize("kind", ["compression", "tension"])
+def test_scripts_start_with_lmp(workdir, kind):
+    log = run_lmp(f"in.{kind}", str(workdir), variables={"params": PARAMS, "steps": 200},
+                  log=f"{kind}.log")
+    names, t = thermo_tables(log)[-1]
+    assert t[-1, names.index("v_stress")] > 0        # loading sense: compression > 0, tension > 0
+    assert "mean links per DE" in log
+
+
+def test_compression_peak_independent_of_rate(workdir):
+    p = str(workdir / "prism_1.data")
+    r1 = vt.run_test("compression", p, PARAMS, str(workdir / "c_rate1"))
+    r2 = vt.run_test("compression", p, PARAMS, str(workdir / "c_rate2"), rate=0.5 * r1["rate"])
+    assert r2["peak"] == pytest.approx(r1["peak"], rel=0.03)
+    assert r2["E"] == pytest.approx(r1["E"], rel=0.03)
