@@ -1,23 +1,41 @@
 #!/usr/bin/env bash
 # The main DEMCONCRETE job on a fresh machine: installs what is missing (as root), builds, then
 # runs the seed paper's scene, a rock impact on a reinforced concrete slab (examples/slab-impact:
-# the specimen is generated once and cached), and writes results/ (time series, dumps,
-# summary.json, damage maps). DEM_NP ranks (default: all cores); SLAB_TIME simulated seconds.
+# the specimen is generated once and cached), and writes results/ (summary.json, report.md and
+# report.html, pictures, CSV time series, per-DE and per-link dumps, VTK files, log.lammps).
+# Environment:
+#   DEM_NP       MPI ranks (default: all cores)
+#   SLAB_TIME    simulated seconds (default: in.slab's, 20 ms)
+#   SLAB_SCALE   DE size factor (default 1, the seed's 14,200 DEs; 0.52: 100k, 0.242: 1M DEs)
+#   SLAB_VARS    more in.slab variables, e.g. "support clamped height 10" (pairs NAME VALUE)
+#   LMP_ARGS     more lmp arguments, e.g. "-sf gpu -pk gpu 1" (GPU) or "-sf omp -pk omp 2"
+#   DEM_BUILD    build folder (default build); RESULTS: output folder (default results)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+build=${DEM_BUILD:-build}
+case "$build" in /*) ;; *) build="$root/$build" ;; esac
+results=${RESULTS:-$root/results}
+case "$results" in /*) ;; *) results="$PWD/$results" ;; esac
 bash "$root/tools/install_deps.sh"
-bash "$root/tools/build.sh" build -DPython3_EXECUTABLE="$(command -v python3)"
+bash "$root/tools/build.sh" "$build" -DPython3_EXECUTABLE="$(command -v python3)"
 case_dir="$root/examples/slab-impact"
-bash "$case_dir/make_specimen.sh" "$root/build/dem_specimen"
 np=${DEM_NP:-$(nproc)}
 if [ "$np" -gt 1 ] && [ -x "$(command -v mpirun)" ]; then
   launch=(mpirun --allow-run-as-root --oversubscribe -np "$np")
 else
   launch=()
 fi
+vars=(-var gen "$build/dem_specimen" -var results "$results" -var scale "${SLAB_SCALE:-1}")
+[ -n "${SLAB_TIME:-}" ] && vars+=(-var time "$SLAB_TIME")
+read -r -a extra <<< "${SLAB_VARS:-}"
+for ((k = 0; k + 1 < ${#extra[@]}; k += 2)); do vars+=(-var "${extra[k]}" "${extra[k+1]}"); done
+read -r -a lmp_args <<< "${LMP_ARGS:-}"
 cd "$case_dir"
-"${launch[@]}" "$root/build/lmp" -in in.slab -var results "$root/results" -var time "${SLAB_TIME:-0.004}" \
-  -log "$root/results.log"
-mv "$root/results.log" "$root/results/log.lammps"
-PYTHONPATH="$root/build/python" python3 summarize.py "$root/results"
-echo "results in $root/results (summary.json, damage_*.png, timeseries.txt, dumps, log.lammps)"
+mkdir -p "$results"
+rm -rf "$results"/des.*.dump "$results"/links.*.dump "$results"/vtk   # a former run's snapshots
+start=$(date +%s)
+"${launch[@]}" "$build/lmp" -in in.slab "${vars[@]}" "${lmp_args[@]}" -log "$results/log.lammps"
+echo "simulation: $(( $(date +%s) - start )) s on $np rank(s)"
+PYTHONPATH="$build/python" python3 summarize.py "$results" > /dev/null
+echo "results in $results: report.md / report.html (summary, pictures), summary.json, timeseries.csv,"
+echo "  des.*.dump and links.*.dump (OVITO), vtk/ (ParaView), breaks.dump, log.lammps"

@@ -1,32 +1,49 @@
 #!/usr/bin/env bash
 # Build (once, deterministic seeds) the slab-impact specimen into cache/: a 1 m x 1 m x 0.1 m slab
-# of concrete DEs (mean radius about 10.5 mm, as in the seed paper) with two orthogonal rebar
-# meshes (bars of 12 mm at 0.2 m, covers 25 mm), and a concrete impactor sphere.
-#   usage: make_specimen.sh [dem_specimen binary] [scale]   (scale < 1: finer DEs, for benchmarks)
+# of concrete DEs with two orthogonal rebar meshes (12 mm bars every 0.25 m, covers 18-25 mm),
+# and a 0.24 m concrete impactor sphere. At scale 1 (the seed paper's scene: 12,718 concrete,
+# 784 steel and 772 impactor DEs) this gives 12,633 slab concrete DEs (radii 6.5-13 mm),
+# 784 steel DEs (16 bars of 49) and 785 impactor DEs (radii 7-14 mm, as the calibration).
+#   usage: make_specimen.sh [dem_specimen binary] [scale]
+# scale < 1: the same scene with all DE sizes times scale, i.e. about 14,200 / scale^3 DEs
+# (0.52: about 100k, 0.242: about 1M), for benchmarks; scale > 1 (tests only): coarser
+# concrete, rebar DEs as at scale 1. The files are cache/slab_SCALE.data and
+# cache/impactor_SCALE.data; they are rebuilt when the generator arguments change
+# (cache/*_SCALE.args keeps them).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 gen=${1:-$here/../../build/dem_specimen}
 scale=${2:-1}
 cache=$here/cache
 mkdir -p "$cache"
-tag=$(echo "$scale" | tr . p)
-slab=$cache/slab_$tag.data
-ball=$cache/impactor_$tag.data
-rmin=$(python3 -c "print(0.007*$scale)")
-rmax=$(python3 -c "print(0.014*$scale)")
-if [ ! -f "$slab" ]; then
-  bars=()
-  for y in 0.1 0.3 0.5 0.7 0.9; do
-    # bottom mesh: x-bars at z = 24 mm, y-bars above them; top mesh mirrored (cover 18 mm)
-    bars+=(--rebar 0.02 $y 0.024 0.98 $y 0.024 0.012 --rebar $y 0.02 0.040 $y 0.98 0.040 0.012)
-    bars+=(--rebar $y 0.02 0.060 $y 0.98 0.060 0.012 --rebar 0.02 $y 0.076 0.98 $y 0.076 0.012)
-  done
-  "$gen" --shape slab --size 1 1 0.1 --rmin "$rmin" --rmax "$rmax" --seed 7 "${bars[@]}" \
-    --rebar-radius 0.008 --rebar-spacing 0.016 --types concrete 1 steel 2 --atom-types 3 \
-    --out "$slab" --report "$cache/slab_$tag.json" --gamma 1.35 --quiet
-fi
-if [ ! -f "$ball" ]; then
-  "$gen" --shape sphere --size 0.24 --origin 0 0 0 --rmin "$rmin" --rmax "$rmax" --seed 8 \
-    --types concrete 3 --atom-types 3 --out "$ball" --report "$cache/impactor_$tag.json" --quiet
-fi
+slab=$cache/slab_$scale.data
+ball=$cache/impactor_$scale.data
+s() { python3 -c "print(round($1*$scale, 12))"; }
+# rebar DEs: never larger than at scale 1, where the DEs of crossing bars (16 mm apart) touch
+sb() { python3 -c "print(round($1*min($scale, 1), 12))"; }
+bars=()
+for y in 0.125 0.375 0.625 0.875; do
+  # bottom mesh: x-bars at z = 24 mm, y-bars above them; top mesh mirrored (cover 18 mm)
+  bars+=(--rebar 0.02 $y 0.024 0.98 $y 0.024 0.012 --rebar $y 0.02 0.040 $y 0.98 0.040 0.012)
+  bars+=(--rebar $y 0.02 0.060 $y 0.98 0.060 0.012 --rebar 0.02 $y 0.076 0.98 $y 0.076 0.012)
+done
+# rebar DEs of radius 8 mm every 20 mm along the bar (49 a bar, linked to their neighbours at
+# gamma 1.35); their mass is that of the 12 mm bar
+slab_args=(--shape slab --size 1 1 0.1 --rmin "$(s 0.0065)" --rmax "$(s 0.013)" --seed 7 "${bars[@]}"
+  --rebar-radius "$(sb 0.008)" --rebar-spacing "$(sb 0.02)" --types concrete 1 steel 2 --atom-types 3
+  --gamma 1.35)
+ball_args=(--shape sphere --size 0.24 --origin 0 0 0 --rmin "$(s 0.007)" --rmax "$(s 0.014)" --seed 8
+  --types concrete 3 --atom-types 3 --gamma 1.35)
+build() {  # name data args...
+  local name=$1 data=$2
+  shift 2
+  local key="$*"
+  if [ ! -f "$data" ] || [ "$(cat "$cache/${name}_$scale.args" 2>/dev/null)" != "$key" ]; then
+    "$gen" "$@" --out "$data.tmp" --report "$cache/${name}_$scale.json" --quiet
+    mv "$data.tmp" "$data"
+    echo "$key" > "$cache/${name}_$scale.args"
+  fi
+}
+build slab "$slab" "${slab_args[@]}"
+build impactor "$ball" "${ball_args[@]}"
 echo "$slab $ball"

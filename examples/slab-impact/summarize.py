@@ -1,106 +1,216 @@
 #!/usr/bin/env python3
-"""Summary of a slab-impact run (in.slab's results/ folder): results/summary.json with the
-impactor's residual velocity and maximum penetration, links broken by mode, damaged volume,
-scabbing/perforation flags and the energy balance, PNG maps of the damage on the top and
-bottom faces and in the mid-section (matplotlib, from the last per-DE dump), and report.md, a
-one-page report showing them together.
-  usage: summarize.py [results-dir]"""
-import glob
+"""Summary of a slab-impact run (in.slab's results/ folder), made with the demconcrete package:
+  summary.json   impactor residual velocity, maximum penetration, links broken by mode, damaged
+                 volume, scabbing and perforation, energy balance, DE and link counts
+  pictures       damage on the top and bottom faces and in the mid-section, crack patterns
+                 (broken links projected on the bottom and top faces and on the mid-section),
+                 impactor velocity and penetration, broken links, energy audit and balance (PNG)
+  vtk/           the DE and link snapshots as legacy VTK files (ParaView)
+  report.md, report.html   one page with all of them
+  usage: summarize.py [results-dir] [--no-vtk]"""
 import json
 import os
-import re
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "python"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 import demconcrete as dc  # noqa: E402
 
+THICKNESS = 0.1        # slab thickness (m); its faces are z = 0 and z = 0.1
+R_IMPACTOR = 0.12      # impactor radius (m)
+G = 9.81
+CONCRETE, STEEL, IMPACTOR = 1, 2, 3
 
-def main(res):
-    ts = np.loadtxt(os.path.join(res, "timeseries.txt"), skiprows=1, ndmin=2)
-    cols = open(os.path.join(res, "timeseries.txt")).readline().split()
-    c = {n: ts[:, k] for k, n in enumerate(cols)}
+
+def summarize(res):
+    ts = dc.read_timeseries(os.path.join(res, "timeseries.csv"))
     breaks = dc.read_breaks(os.path.join(res, "breaks.dump"))
-    dumps = sorted(glob.glob(os.path.join(res, "des.*.dump")), key=lambda p: int(re.findall(r"\.(\d+)\.dump$", p)[0]))
-    step, last = dc.read_dump(dumps[-1])[-1]
-    slab = (last["type"] != 3)
-    damage = last["c_A[1]"]
-    z = last["z"]
-    # the impactor's lowest point against the slab's initial top face (z = 0.1 m)
-    # compute dem/energy does not include gravity: fix gravity gives its potential energy
-    e0 = c["total"][0] + c["e_gravity"][0]
-    e1 = c["total"][-1] + c["e_gravity"][-1]
-    summary = {
-        "time_s": float(c["time"][-1]),
-        "impactor_initial_velocity_m_s": float(c["vz_impactor"][0]),
-        "impactor_residual_velocity_m_s": float(c["vz_impactor"][-1]),
-        "impactor_centre_drop_m": float(c["z_impactor"][0] - c["z_impactor"].min()),
-        "links_broken": dc.breaks_by_mode(breaks),
-        "links_broken_thermo": {"tension": int(c["broken_tension"][-1]), "shear": int(c["broken_shear"][-1])},
-        "damaged_volume_m3": dc.damaged_volume(last["radius"][slab], damage[slab], 0.5),
-        "scabbing": bool(np.any((z[slab] < -0.01))),
-        "perforation": bool(c["z_impactor"][-1] < 0.0),
-        "energy_balance_relative": float((e1 - e0) / c["ke"][0]),
-        "energy_terms_J": {n: float(c[n][-1]) for n in ("e_links", "e_contacts", "w_fracture", "w_friction",
+    des_files = dc.dump_files(res, "des")
+    link_files = dc.dump_files(res, "links")
+    _, first = dc.read_snapshot(des_files[0][1])
+    step, last = dc.read_snapshot(des_files[-1][1])
+    _, links0 = dc.read_snapshot(link_files[0][1])
+    typ = last["type"].astype(int)
+    conc = typ == CONCRETE
+    z, z0 = last["z"], first["z"]                      # sorted by id (dump_modify sort id)
+    damage = last["damage"]
+    mass = last["mass"] if "mass" in last else np.full(len(last["id"]), np.nan)
+
+    ke0 = float(ts["ke"][0])
+    balance = dc.energy_balance_series(ts)
+    imax = int(np.argmax(ts["penetration"]))
+    # scabbing: slab concrete DEs of the bottom half that lost all their links and fell more
+    # than 1 cm further than the bottom face's centre ever went (fragments ejected from the
+    # bottom face); spalling: the same for the top half thrown upward (above the top face)
+    free = conc & (last["links"] == 0) & (last["links0"] > 0)
+    drop = z - z0
+    dmax = float(np.max(ts["deflection"]))
+    scab = free & (z0 < THICKNESS / 2) & (drop < -(max(dmax, 0.0) + 0.01))
+    spall = free & (z0 >= THICKNESS / 2) & (z > THICKNESS + 0.01)
+    modes = dc.breaks_by_mode(breaks)
+    s = {
+        "time_s": float(ts["time"][-1]),
+        "steps": int(step),
+        "counts": {"des": int(len(typ)), "concrete": int(conc.sum()), "steel": int((typ == STEEL).sum()),
+                   "impactor": int((typ == IMPACTOR).sum()), "links_initial": int(len(links0["id1"]))},
+        "impactor_mass_kg": float(mass[typ == IMPACTOR].sum()),
+        "impactor_initial_velocity_m_s": float(ts["vz_impactor"][0]),
+        "impactor_initial_ke_J": ke0,
+        "equivalent_drop_height_m": float(ts["vz_impactor"][0] ** 2 / (2 * G)),
+        "impactor_residual_velocity_m_s": float(ts["vz_impactor"][-1]),
+        "impactor_centre_drop_m": float(ts["z_impactor"][0] - ts["z_impactor"].min()),
+        "max_penetration_m": float(ts["penetration"][imax]),
+        "max_penetration_time_s": float(ts["time"][imax]),
+        "final_penetration_m": float(ts["penetration"][-1]),
+        "max_bottom_centre_displacement_m": dmax,
+        "links_broken": modes,
+        "links_broken_thermo": {"tension": int(ts["broken_tension"][-1]), "shear": int(ts["broken_shear"][-1]),
+                                "separated": int(ts["separated"][-1])},
+        "damaged_volume_m3": dc.damaged_volume(last["radius"][conc], damage[conc], 0.5),
+        "damaged_fraction": float(dc.damaged_volume(last["radius"][conc], damage[conc], 0.5) /
+                                  dc.damaged_volume(last["radius"][conc], np.ones(conc.sum()), 0.5)),
+        "scabbing": bool(scab.any()),
+        "scabbed_mass_kg": float(mass[scab].sum()),
+        "spalled_mass_kg": float(mass[spall].sum()),
+        # perforation: the impactor's lowest point went below the slab's bottom face
+        "perforation": bool(ts["penetration"].max() > THICKNESS),
+        "energy_balance_relative": float(balance[-1]),
+        "energy_balance_max_relative": float(np.max(np.abs(balance))),
+        "energy_terms_J": {n: float(ts[n][-1]) for n in ("e_links", "e_contacts", "w_fracture", "w_friction",
                                                           "w_damping", "ke", "ke_rot", "w_plastic")},
+        "gravity_work_J": float(ts["e_gravity"][0] - ts["e_gravity"][-1]),
     }
-    with open(os.path.join(res, "summary.json"), "w") as f:
-        json.dump(summary, f, indent=1)
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        x, y = last["x"], last["y"]
-        for name, sel, a, b in (("bottom", slab & (z < 0.03), x, y), ("top", slab & (z > 0.07), x, y),
-                                ("section", slab & (np.abs(y - 0.5) < 0.03), x, z)):
-            fig, ax = plt.subplots(figsize=(6, 6 if name != "section" else 2.5))
-            sc = ax.scatter(a[sel], b[sel], c=damage[sel], s=4, cmap="inferno_r", vmin=0, vmax=1)
-            fig.colorbar(sc, ax=ax, label="damage")
-            ax.set_aspect("equal")
-            ax.set_title(f"damage, {name}, t = {summary['time_s'] * 1e3:.2f} ms")
-            fig.savefig(os.path.join(res, f"damage_{name}.png"), dpi=100)
-            plt.close(fig)
-        fig, ax = plt.subplots()
-        ax.plot(c["time"] * 1e3, c["vz_impactor"])
-        ax.set_xlabel("time (ms)")
-        ax.set_ylabel("impactor velocity (m/s)")
-        fig.savefig(os.path.join(res, "impactor_velocity.png"), dpi=100)
-        plt.close(fig)
-    except ImportError:
-        pass
-    write_report(res, summary)
-    return summary
+    return s, ts, breaks, balance, last, des_files, link_files
 
 
-def write_report(res, s):
-    b = s["links_broken"]
-    lines = [
-        "# Slab impact: summary",
-        "",
-        f"Simulated time {s['time_s'] * 1e3:.2f} ms. Impactor {s['impactor_initial_velocity_m_s']:.1f} m/s -> "
-        f"{s['impactor_residual_velocity_m_s']:.2f} m/s; its centre went down {s['impactor_centre_drop_m'] * 1e3:.1f} mm.",
-        "",
-        "| quantity | value |",
-        "| --- | --- |",
-        f"| links broken in tension / shear / remnants separated | {b['tension']} / {b['shear']} / {b['separated']} |",
-        f"| damaged volume (DEs with damage >= 0.5) | {s['damaged_volume_m3'] * 1e3:.2f} litres |",
-        f"| scabbing (DEs below the slab) | {'yes' if s['scabbing'] else 'no'} |",
-        f"| perforation | {'yes' if s['perforation'] else 'no'} |",
-        f"| energy balance (relative to the impact energy) | {s['energy_balance_relative']:.2e} |",
-        "",
-        "Energy terms at the end (J): " + ", ".join(f"{k} {v:.1f}" for k, v in s["energy_terms_J"].items()) + ".",
-        "",
-        "![damage, bottom face](damage_bottom.png) ![damage, top face](damage_top.png)",
-        "",
-        "![damage, mid-section](damage_section.png)",
-        "",
-        "![impactor velocity](impactor_velocity.png)",
-        "",
+def pictures(res, s, ts, breaks, balance, last):
+    from demconcrete import plot
+    t_ms = f"t = {s['time_s'] * 1e3:.2f} ms"
+    typ = last["type"].astype(int)
+    conc = typ == CONCRETE
+    face = (0, 1, 0, 1)
+    pics = {}
+    for name, axis, band, labels, ext in (
+            ("bottom", "z", (-1.0, 0.025), ("x (m)", "y (m)"), face),
+            ("top", "z", (0.075, 1.0), ("x (m)", "y (m)"), face),
+            ("section", "y", (0.47, 0.53), ("x (m)", "z (m)"), None)):
+        a, b, d = dc.damage_map(last, axis, band, select=conc)
+        others = []
+        if name == "section":
+            ia, ib, _ = dc.damage_map(last, axis, band, select=typ == IMPACTOR)
+            sa, sb, _ = dc.damage_map(last, axis, band, select=typ == STEEL)
+            others = [(ia, ib, "tab:blue", "impactor"), (sa, sb, "tab:green", "steel")]
+        path = os.path.join(res, f"damage_{name}.png")
+        plot.damage_map(a, b, d, path=path, labels=labels, extent=ext, others=others,
+                        title=f"damage, {name} {'face' if name != 'section' else '(y = 0.5 m)'}, {t_ms}",
+                        figsize=(6, 5.2) if name != "section" else (9, 3.2),
+                        size=None if name != "section" else 6)
+        pics[f"damage_{name}"] = path
+    for name, axis, band, labels, ext in (
+            ("bottom", "z", (-1.0, 0.025), ("x (m)", "y (m)"), face),
+            ("top", "z", (0.075, 1.0), ("x (m)", "y (m)"), face),
+            ("section", "y", (0.47, 0.53), ("x (m)", "z (m)"), None)):
+        pts = {m: dc.crack_pattern(breaks, axis, band, modes=[k]) for k, m in dc.MODES.items()}
+        path = os.path.join(res, f"cracks_{name}.png")
+        plot.crack_pattern(pts, path=path, labels=labels, extent=ext,
+                           title=f"broken links, {name} {'face' if name != 'section' else '(y = 0.5 m)'}",
+                           figsize=(6, 5.2) if name != "section" else (9, 3.2))
+        pics[f"cracks_{name}"] = path
+    path = os.path.join(res, "impactor.png")
+    plot.impactor(ts, path=path)
+    pics["impactor"] = path
+    path = os.path.join(res, "broken_links.png")
+    plot.timeseries(ts["time"], {"tension": ts["broken_tension"], "shear": ts["broken_shear"],
+                                 "remnants separated": ts["separated"],
+                                 "softening (intact)": ts["softening"]},
+                    path=path, ylabel="links", title="broken links")
+    pics["broken_links"] = path
+    path = os.path.join(res, "energy.png")
+    plot.energy(ts, balance, path=path)
+    pics["energy"] = path
+    return pics
+
+
+def write_vtk(res, des_files, link_files):
+    out = os.path.join(res, "vtk")
+    os.makedirs(out, exist_ok=True)
+    links = dict(link_files)
+    for step, p in des_files:
+        _, des = dc.read_snapshot(p)
+        lk = dc.read_snapshot(links[step])[1] if step in links else None
+        dc.write_vtk(os.path.join(out, f"slab_{step}.vtk"), des, lk)
+
+
+def rows(s):
+    b, c = s["links_broken"], s["counts"]
+    return [
+        ("DEs (concrete / steel / impactor), initial links",
+         f"{c['des']:,} ({c['concrete']:,} / {c['steel']:,} / {c['impactor']:,}), {c['links_initial']:,}"),
+        ("impactor", f"{s['impactor_mass_kg']:.1f} kg at {-s['impactor_initial_velocity_m_s']:.1f} m/s "
+                     f"(fall of {s['equivalent_drop_height_m']:.1f} m), {s['impactor_initial_ke_J']:.0f} J"),
+        ("impactor residual velocity", f"{s['impactor_residual_velocity_m_s']:.2f} m/s"),
+        ("maximum penetration (at)", f"{s['max_penetration_m'] * 1e3:.1f} mm ({s['max_penetration_time_s'] * 1e3:.2f} ms)"),
+        ("max bottom-centre displacement", f"{s['max_bottom_centre_displacement_m'] * 1e3:.1f} mm"),
+        ("links broken in tension / shear / remnants separated", f"{b['tension']:,} / {b['shear']:,} / {b['separated']:,}"),
+        ("damaged volume (concrete DEs with damage >= 0.5)",
+         f"{s['damaged_volume_m3'] * 1e3:.2f} litres ({100 * s['damaged_fraction']:.1f} % of the slab's DEs)"),
+        ("scabbing (fragments ejected from the bottom face)",
+         f"{'yes' if s['scabbing'] else 'no'} ({s['scabbed_mass_kg']:.2f} kg); spalled from the top {s['spalled_mass_kg']:.2f} kg"),
+        ("perforation (impactor's lowest point below the bottom face)", "yes" if s["perforation"] else "no"),
+        ("energy balance (relative to the impact energy): end / largest",
+         f"{s['energy_balance_relative']:.2e} / {s['energy_balance_max_relative']:.2e}"),
     ]
+
+
+IMAGES = [("damage_top", "damage, top face"), ("damage_bottom", "damage, bottom face"),
+          ("cracks_top", "broken links, top face"), ("cracks_bottom", "broken links, bottom face"),
+          ("damage_section", "damage, mid-section"), ("cracks_section", "broken links, mid-section"),
+          ("impactor", "impactor velocity and penetration"), ("broken_links", "broken links against time"),
+          ("energy", "energy audit and balance")]
+
+
+def write_report(res, s, pics):
+    title = f"Slab impact: {s['time_s'] * 1e3:.2f} ms after a {-s['impactor_initial_velocity_m_s']:.1f} m/s impact"
+    terms = ", ".join(f"{k} {v:.1f}" for k, v in s["energy_terms_J"].items())
+    md = [f"# {title}", "", "| quantity | value |", "| --- | --- |"]
+    md += [f"| {k} | {v} |" for k, v in rows(s)]
+    md += ["", f"Energy terms at the end (J): {terms}; work of gravity {s['gravity_work_J']:.1f} J.", ""]
+    html = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>Slab impact</title>",
+            "<style>body{font-family:sans-serif;max-width:1400px;margin:auto}img{width:32%;margin:0.3%}"
+            "table{border-collapse:collapse}td{border:1px solid #ccc;padding:2px 8px}</style></head><body>",
+            f"<h1>{title}</h1><table>"]
+    html += [f"<tr><td>{k}</td><td>{v}</td></tr>" for k, v in rows(s)]
+    html += ["</table>", f"<p>Energy terms at the end (J): {terms}; work of gravity {s['gravity_work_J']:.1f} J.</p><div>"]
+    line = []
+    for key, alt in IMAGES:
+        if key in pics:
+            line.append(f"![{alt}]({os.path.basename(pics[key])})")
+            html.append(f"<img src='{os.path.basename(pics[key])}' alt='{alt}' title='{alt}'>")
+        if len(line) == 2 or key == IMAGES[-1][0]:
+            md += [" ".join(line), ""]
+            line = []
+    html += ["</div></body></html>"]
     with open(os.path.join(res, "report.md"), "w") as f:
-        f.write("\n".join(lines))
+        f.write("\n".join(md))
+    with open(os.path.join(res, "report.html"), "w") as f:
+        f.write("\n".join(html))
+
+
+def main(res, vtk=True):
+    s, ts, breaks, balance, last, des_files, link_files = summarize(res)
+    with open(os.path.join(res, "summary.json"), "w") as f:
+        json.dump(s, f, indent=1)
+    try:
+        pics = pictures(res, s, ts, breaks, balance, last)
+    except ImportError:           # no matplotlib: summary and report without pictures
+        pics = {}
+    if vtk:
+        write_vtk(res, des_files, link_files)
+    write_report(res, s, pics)
+    return s
 
 
 if __name__ == "__main__":
-    print(json.dumps(main(sys.argv[1] if len(sys.argv) > 1 else "results"), indent=1))
+    args = [a for a in sys.argv[1:] if not a.startswith("--")]
+    print(json.dumps(main(args[0] if args else "results", vtk="--no-vtk" not in sys.argv), indent=1))

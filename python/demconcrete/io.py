@@ -1,5 +1,13 @@
-"""Readers for what LAMMPS and DEMCONCRETE write: log files (thermo tables), 'dump local' files
-(e.g. broken-link records of bond_style dem/* breaks/local) and 'dump custom' files."""
+"""Readers (and a writer) for what LAMMPS and DEMCONCRETE write: log files (thermo tables),
+'dump custom' files (per-DE snapshots), 'dump local' files (per-link snapshots from compute
+bond/local, broken-link records of bond_style dem/* breaks/local), time series of fix print
+(CSV or blank-separated) and JSON summaries; and legacy VTK files of a snapshot (DEs as points,
+links as lines) that ParaView opens."""
+import glob
+import json
+import os
+import re
+
 import numpy as np
 
 
@@ -60,6 +68,25 @@ def read_dump(path):
     return out
 
 
+def read_snapshot(path):
+    """The last snapshot of a dump file: (timestep, {column name: array})."""
+    snaps = read_dump(path)
+    if not snaps:
+        raise ValueError(f"{path}: no snapshot")
+    return snaps[-1]
+
+
+def dump_files(folder, prefix):
+    """The files folder/prefix.STEP.dump (one snapshot each, as 'dump ... prefix.*.dump'
+    writes them), sorted by STEP: a list of (step, path)."""
+    found = []
+    for p in glob.glob(os.path.join(folder, f"{prefix}.*.dump")):
+        m = re.search(r"\.(\d+)\.dump$", p)
+        if m:
+            found.append((int(m.group(1)), p))
+    return sorted(found)
+
+
 def read_breaks(path):
     """All broken-link records of a breaks/local dump, as one array with columns
     id1 id2 time mode x y z (mode 1 tension, 2 shear, 3 remnant separated); the dump must list
@@ -67,3 +94,72 @@ def read_breaks(path):
     rows = [np.column_stack(list(cols.values())) for _, cols in read_dump(path) if len(cols) and
             len(next(iter(cols.values())))]
     return np.vstack(rows) if rows else np.zeros((0, 7))
+
+
+def read_timeseries(path):
+    """A fix print time series whose first line names the columns (comma- or blank-separated;
+    a leading '#' is allowed): {column name: 1-D float array}. Rows repeated at the start of a
+    later run (the same time printed twice) are kept once."""
+    with open(path) as f:
+        head = f.readline().lstrip("#").strip()
+    sep = "," if "," in head else None
+    names = head.split(sep)
+    data = np.loadtxt(path, skiprows=1, delimiter=sep, ndmin=2)
+    if data.shape[1] != len(names):
+        raise ValueError(f"{path}: {len(names)} column names but {data.shape[1]} columns")
+    if "time" in names and len(data) > 1:
+        t = data[:, names.index("time")]
+        keep = np.concatenate([[True], np.diff(t) > 0])
+        data = data[keep]
+    return {n: data[:, k] for k, n in enumerate(names)}
+
+
+def read_summary(path):
+    """A JSON summary (e.g. results/summary.json of examples/slab-impact) as a dict; path may be
+    the results folder."""
+    if os.path.isdir(path):
+        path = os.path.join(path, "summary.json")
+    with open(path) as f:
+        return json.load(f)
+
+
+def write_vtk(path, des, links=None, fields=None):
+    """Write a legacy ASCII VTK PolyData file (ParaView, OVITO, VisIt) of one snapshot: the DEs
+    as points with their per-DE columns as point data (e.g. radius, damage; 'Glyph' with scale
+    by radius draws the spheres) and, if links is a per-link snapshot with id1 and id2 columns,
+    the links as lines with their columns as cell data. des and links are the dicts of
+    read_dump / read_snapshot; fields: the per-DE columns to write (default: all but id, x, y,
+    z). Links whose DEs are missing from des are skipped."""
+    ids = des["id"].astype(np.int64)
+    xyz = np.column_stack([des["x"], des["y"], des["z"]])
+    n = len(ids)
+    fields = [k for k in des if k not in ("id", "x", "y", "z")] if fields is None else list(fields)
+    with open(path, "w") as f:
+        f.write("# vtk DataFile Version 3.0\nDEMCONCRETE snapshot\nASCII\nDATASET POLYDATA\n")
+        f.write(f"POINTS {n} double\n")
+        np.savetxt(f, xyz, fmt="%.9g")
+        lines = None
+        if links is not None and len(links.get("id1", [])):
+            index = {int(t): k for k, t in enumerate(ids)}
+            a = np.array([index.get(int(t), -1) for t in links["id1"]])
+            b = np.array([index.get(int(t), -1) for t in links["id2"]])
+            keep = (a >= 0) & (b >= 0)
+            lines = (a[keep], b[keep], keep)
+            f.write(f"LINES {keep.sum()} {3 * keep.sum()}\n")
+            np.savetxt(f, np.column_stack([np.full(keep.sum(), 2), a[keep], b[keep]]), fmt="%d")
+        f.write(f"POINT_DATA {n}\n")
+        for name in fields:
+            f.write(f"SCALARS {_vtk_name(name)} double 1\nLOOKUP_TABLE default\n")
+            np.savetxt(f, des[name], fmt="%.9g")
+        if lines is not None:
+            keep = lines[2]
+            f.write(f"CELL_DATA {keep.sum()}\n")
+            for name, values in links.items():
+                if name in ("id1", "id2"):
+                    continue
+                f.write(f"SCALARS link_{_vtk_name(name)} double 1\nLOOKUP_TABLE default\n")
+                np.savetxt(f, np.asarray(values)[keep], fmt="%.9g")
+
+
+def _vtk_name(name):
+    return re.sub(r"[^A-Za-z0-9_]", "_", name).strip("_")

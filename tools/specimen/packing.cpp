@@ -123,15 +123,34 @@ PackingResult pack(const PackingParams& p) {
     std::vector<std::uint32_t> mob;
     for (std::size_t i = 0; i < eng.size(); ++i)
       if (!eng.fixed[i]) mob.push_back(static_cast<std::uint32_t>(i));
-    if (last_frac > 0 && last_eps > 1.05 * eps)
-      gain = std::min(5.0, std::max(0.5, last_frac / (3 * (last_eps - eps))));
-    long nrem = std::lround(gain * p.overshoot * 3 * eps * mob.size());
-    nrem = std::max(1L, std::min(nrem, static_cast<long>(mob.size() / 10 + 1)));
     std::vector<unsigned char> gone(eng.size(), 0);
-    for (long k = 0; k < nrem; ++k) {  // partial Fisher-Yates
-      const std::size_t j = k + rdel.below(mob.size() - k);
-      std::swap(mob[k], mob[j]);
-      gone[mob[k]] = 1;
+    long nrem = 0;
+    if (fs.n_overlap > 0 && 100 * fs.n_overlap <= static_cast<long>(mob.size())) {
+      // a few overlaps left that relaxation cannot undo (spheres wedged between fixed rebar
+      // DEs): take out the mobile sphere of each overlapping pair. Random removal cannot help
+      // there (eps, a mean over the overlapping pairs, stays put), and removed about 10 % of
+      // the spheres per jam until almost none were left.
+      eng.for_each_listed_pair([&](std::size_t a, std::uint32_t c) {
+        const Sphere &A = eng.b[a], &C = eng.b[c];
+        const double dx = C.x - A.x, dy = C.y - A.y, dz = C.z - A.z;
+        const double sig = A.r + C.r;  // true radii, as the count of overlaps
+        if (dx * dx + dy * dy + dz * dz >= sig * sig || gone[a] || gone[c]) return;
+        if (eng.fixed[a] && eng.fixed[c]) return;
+        gone[eng.fixed[a] ? c : a] = 1;
+        ++nrem;
+      });
+      say(p, "removed the %ld mobile spheres of %ld overlapping pairs", nrem, fs.n_overlap);
+    }
+    if (nrem == 0) {
+      if (last_frac > 0 && last_eps > 1.05 * eps)
+        gain = std::min(5.0, std::max(0.5, last_frac / (3 * (last_eps - eps))));
+      nrem = std::lround(gain * p.overshoot * 3 * eps * mob.size());
+      nrem = std::max(1L, std::min(nrem, static_cast<long>(mob.size() / 10 + 1)));
+      for (long k = 0; k < nrem; ++k) {  // partial Fisher-Yates
+        const std::size_t j = k + rdel.below(mob.size() - k);
+        std::swap(mob[k], mob[j]);
+        gone[mob[k]] = 1;
+      }
     }
     eng.remove(gone);
     res.removed_relax += nrem;

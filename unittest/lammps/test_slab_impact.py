@@ -1,34 +1,151 @@
-"""The slab-impact scene (examples/slab-impact) on a reduced run: the specimen is generated and
-cached, in.slab runs a few hundred steps past first contact, summarize.py writes summary.json and
-the damage maps; the summary fields exist and agree with the run (counts by mode equal the
-thermo counts, energy balance within 1e-2 of the impact energy)."""
+"""The slab-impact scene (examples/slab-impact), reduced: in.slab generates and caches its
+specimen itself, runs a few hundred steps with the impactor 1 mm above the slab (about 300 us of
+contact), summarize.py writes the summary, pictures, VTK files and report. The summary fields
+exist and agree with the run (counts by mode equal the thermo counts, energy balance within
+1e-2 of the impact energy); every output file exists and parses. Also: the 100k-DE variant
+(scale variable) with clamped supports and a drop height on 2 MPI ranks, a bad support keyword."""
+import glob
 import json
+import math
 import os
+import re
 import subprocess
 import sys
 
-from demtest import EXAMPLES, run_lmp
+import numpy as np
+import pytest
+
+import demconcrete as dc
+from demtest import EXAMPLES, MPIEXEC, run_lmp
 
 CASE = os.path.join(EXAMPLES, "slab-impact")
+GEN = os.path.join(os.environ.get("DEMC_BUILD", os.path.join(EXAMPLES, "..", "build")), "dem_specimen")
+
+
+def _is_png(path):
+    with open(path, "rb") as f:
+        return f.read(8) == b"\x89PNG\r\n\x1a\n"
 
 
 def test_reduced_slab_impact(tmp_path):
-    gen = os.path.join(os.environ.get("DEMC_BUILD", ""), "dem_specimen")
-    subprocess.run(["bash", os.path.join(CASE, "make_specimen.sh"), gen], check=True, capture_output=True)
     res = tmp_path / "results"
-    # 0.9 ms: the impactor (1 cm above the slab at 20 m/s) has been in contact for 0.4 ms
-    run_lmp(os.path.join(CASE, "in.slab"), CASE, 1, {"time": 0.0009, "results": str(res), "dump_every": 400},
-            log=str(tmp_path / "log"), timeout=900)
+    log = run_lmp(os.path.join(CASE, "in.slab"), CASE, 1,
+                  {"gen": GEN, "time": 0.0004, "gap": 0.001, "results": str(res), "dump_every": 300,
+                   "thermo_every": 100}, log=str(tmp_path / "log"), timeout=900)
     out = subprocess.run([sys.executable, os.path.join(CASE, "summarize.py"), str(res)], check=True,
                          capture_output=True, text=True)
     s = json.load(open(res / "summary.json"))
-    assert json.loads(out.stdout) == s
-    for f in ("timeseries.txt", "breaks.dump", "summary.json", "report.md", "damage_top.png", "damage_bottom.png",
-              "damage_section.png", "impactor_velocity.png"):
-        assert (res / f).stat().st_size > 0, f
+    assert json.loads(out.stdout) == s == dc.read_summary(str(res))
+
+    # the seed's scene, at the generator's packing density (README)
+    c = s["counts"]
+    assert c["steel"] == 784 and c["impactor"] == 785 and 12000 < c["concrete"] < 13500
+    assert c["des"] == c["concrete"] + c["steel"] + c["impactor"]
+    assert 65000 < c["links_initial"] < 80000
+    assert "links created (gamma 1.35), total %d;" % c["links_initial"] in log
+    # thermo: time, dt, impactor velocity, broken links by mode, energy terms, remaining time
+    names, table = dc.read_log(log)[-1]
+    for col in ("Time", "Dt", "v_vz", "v_pen", "c_links[4]", "c_links[5]", "c_en[3]", "c_en[6]", "f_grav",
+                "CPULeft"):
+        assert col in names, col
+
+    # summary fields
     assert s["impactor_initial_velocity_m_s"] == -20.0
+    assert s["equivalent_drop_height_m"] == pytest.approx(20.39, abs=0.01)
+    assert s["impactor_initial_ke_J"] == pytest.approx(0.5 * s["impactor_mass_kg"] * 400, rel=1e-6)
+    assert 15 < s["impactor_mass_kg"] < 20
     assert -20.0 < s["impactor_residual_velocity_m_s"] < 0.0         # slowed, still moving down
+    assert 0.0 < s["max_penetration_m"] < 0.1
+    assert s["max_penetration_m"] >= s["final_penetration_m"]
     assert s["links_broken"]["tension"] == s["links_broken_thermo"]["tension"] > 0
     assert s["links_broken"]["shear"] == s["links_broken_thermo"]["shear"]
-    assert abs(s["energy_balance_relative"]) < 1e-2
-    assert s["perforation"] is False
+    assert s["links_broken"]["separated"] == s["links_broken_thermo"]["separated"]
+    assert 0 < s["damaged_volume_m3"] < 0.1 and 0 < s["damaged_fraction"] < 1
+    assert abs(s["energy_balance_relative"]) < 1e-2 and s["energy_balance_max_relative"] < 1e-2
+    assert s["perforation"] is False and isinstance(s["scabbing"], bool)
+    assert 0.000395 < s["time_s"] < 0.00044 and s["steps"] % 50 == 0
+    assert s["gravity_work_J"] > 0
+
+    # every output file exists and parses
+    ts = dc.read_timeseries(str(res / "timeseries.csv"))
+    assert len(ts["time"]) > 10 and np.all(np.diff(ts["time"]) > 0)
+    assert ts["vz_impactor"][-1] == pytest.approx(s["impactor_residual_velocity_m_s"])
+    des = dc.dump_files(str(res), "des")
+    links = dc.dump_files(str(res), "links")
+    assert [st for st, _ in des] == [st for st, _ in links] and len(des) >= 2 and des[0][0] == 0
+    for (st, p), (_, q) in zip(des, links):
+        step, d = dc.read_snapshot(p)
+        assert step == st and len(d["id"]) == c["des"]
+        assert {"id", "type", "radius", "mass", "x", "y", "z", "vx", "damage", "links", "links0"} <= set(d)
+        step, lk = dc.read_snapshot(q)
+        assert step == st and {"id1", "id2", "type", "length", "energy", "force", "damage", "state"} == set(lk)
+        assert set(np.unique(lk["type"]).astype(int)) <= {1, 2, 3, 4}
+    assert len(dc.read_snapshot(links[0][1])[1]["id1"]) == c["links_initial"]
+    # the links of the last snapshot: those still linked (intact + remnants of the thermo)
+    lk = dc.read_snapshot(links[-1][1])[1]
+    assert len(lk["id1"]) < c["links_initial"]
+    breaks = dc.read_breaks(str(res / "breaks.dump"))
+    assert len(breaks) == sum(s["links_broken"].values())
+    assert np.all((breaks[:, 3] >= 1) & (breaks[:, 3] <= 3))
+    vtk = sorted(glob.glob(str(res / "vtk" / "slab_*.vtk")))
+    assert len(vtk) == len(des)
+    with open(vtk[-1]) as f:
+        text = f.read()
+    assert f"POINTS {c['des']} double" in text and re.search(r"^LINES \d+ \d+$", text, re.M)
+    md = (res / "report.md").read_text()
+    html = (res / "report.html").read_text()
+    pngs = re.findall(r"\]\(([^)]+\.png)\)", md)
+    assert len(pngs) == 9 and sorted(pngs) == sorted(re.findall(r"src='([^']+\.png)'", html))
+    for p in pngs:
+        assert _is_png(res / p), p
+    for p in ("damage_top.png", "damage_bottom.png", "damage_section.png", "cracks_bottom.png", "impactor.png",
+              "broken_links.png", "energy.png"):
+        assert p in pngs
+    assert "maximum penetration" in md and "energy balance" in html
+
+
+def test_100k_variant_clamped_drop_height(tmp_path):
+    """The 100k-DE variant (scale 0.52), generated through in.slab's scale variable (about 16 s
+    the first time, then cached), a few steps on 2 ranks, clamped, at the speed of a 5 m fall."""
+    if not MPIEXEC:
+        pytest.skip("serial build")
+    res = tmp_path / "results"
+    log = run_lmp(os.path.join(CASE, "in.slab"), CASE, 2,
+                  {"gen": GEN, "scale": 0.52, "support": "clamped", "height": 5, "time": 0.00001,
+                   "results": str(res), "dump_every": 100000}, log=str(tmp_path / "log"), timeout=600)
+    rep = json.load(open(os.path.join(CASE, "cache", "slab_0.52.json")))
+    ball = json.load(open(os.path.join(CASE, "cache", "impactor_0.52.json")))
+    assert 95000 < rep["n"] + ball["n"] < 110000 and rep["n_steel"] == 16 * 93
+    assert "%d atoms in group slab" % rep["n"] in log
+    assert "\nfix hold support freeze\n" in log and "\ngroup support region strip\n" in log
+    assert "velocity        impactor set 0 0 -9.90 units box" in log
+    names, table = dc.read_log(log)[-1]
+    assert table[-1, names.index("Step")] >= 20
+    ts = dc.read_timeseries(str(res / "timeseries.csv"))
+    assert ts["vz_impactor"][0] == pytest.approx(-math.sqrt(2 * 9.81 * 5), abs=0.01)
+    assert abs(dc.energy_balance_series(ts)[-1]) < 1e-3
+    assert len(dc.read_snapshot(dc.dump_files(str(res), "des")[-1][1])[1]["id"]) == rep["n"] + ball["n"]
+
+
+def test_generator_keeps_the_slab_dense(tmp_path):
+    """Regression (dem_specimen): concrete DEs wedged between fixed rebar DEs once made every
+    jam remove 10 % of the spheres; these arguments gave 2,427 DEs (solid fraction 0.10)."""
+    bars = []
+    for y in (0.1, 0.3, 0.5, 0.7, 0.9):
+        bars += ["--rebar", "0.02", str(y), "0.024", "0.98", str(y), "0.024", "0.012",
+                 "--rebar", str(y), "0.02", "0.040", str(y), "0.98", "0.040", "0.012",
+                 "--rebar", str(y), "0.02", "0.060", str(y), "0.98", "0.060", "0.012",
+                 "--rebar", "0.02", str(y), "0.076", "0.98", str(y), "0.076", "0.012"]
+    rep = tmp_path / "r.json"
+    subprocess.run([GEN, "--shape", "slab", "--size", "1", "1", "0.1", "--rmin", "0.00637", "--rmax", "0.01274",
+                    "--seed", "7", *bars, "--rebar-radius", "0.008", "--rebar-spacing", "0.0253",
+                    "--out", str(tmp_path / "s.data"), "--report", str(rep), "--quiet"], check=True)
+    r = json.load(open(rep))
+    assert r["solid_fraction_concrete"] > 0.5 and r["n_concrete"] > 12000
+    assert r["overlap"]["max_over_rmean"] <= 0
+
+
+def test_bad_support_is_refused(tmp_path):
+    with pytest.raises(RuntimeError, match="support must be simple or clamped"):
+        run_lmp(os.path.join(CASE, "in.slab"), CASE, 1, {"gen": GEN, "support": "pinned", "results": str(tmp_path)},
+                log=str(tmp_path / "log"), timeout=120)
