@@ -39,6 +39,12 @@ include(${DEM_LAMMPS_TREE}/cmake/Modules/StyleHeaderUtils.cmake)
 set(DEM_PKG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/DEMCONCRETE)
 RegisterStyles(${DEM_PKG_DIR})
 RegisterPackages(${DEM_PKG_DIR})
+# "package gpu" / -sf gpu for the device-resident step: our fix GPU, unless LAMMPS's own GPU
+# package is built (its fix GPU takes the command; verlet/gpu reads the defaults then)
+set(DEM_PKG_GPU_DIR ${DEM_PKG_DIR}/package_gpu)
+if(NOT PKG_GPU)
+  RegisterStyles(${DEM_PKG_GPU_DIR})
+endif()
 
 # 2) the unmodified LAMMPS CMake project (targets lammps, lmp)
 add_subdirectory(${DEM_LAMMPS_TREE}/cmake ${CMAKE_BINARY_DIR}/lammps)
@@ -46,9 +52,13 @@ add_subdirectory(${DEM_LAMMPS_TREE}/cmake ${CMAKE_BINARY_DIR}/lammps)
 # 3) our sources into liblammps
 find_package(Eigen3 REQUIRED NO_MODULE)
 file(GLOB DEM_SOURCES CONFIGURE_DEPENDS ${DEM_PKG_DIR}/*.cpp)
+if(NOT PKG_GPU)
+  file(GLOB _dem_pkg_gpu CONFIGURE_DEPENDS ${DEM_PKG_GPU_DIR}/*.cpp)
+  list(APPEND DEM_SOURCES ${_dem_pkg_gpu})
+endif()
 target_sources(lammps PRIVATE ${DEM_SOURCES})
 # src/ for the "DEMCONCRETE/<file>.h" includes of the generated packages_*.h
-target_include_directories(lammps PRIVATE ${DEM_PKG_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src
+target_include_directories(lammps PRIVATE ${DEM_PKG_DIR} ${DEM_PKG_GPU_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src
                                           ${CMAKE_CURRENT_SOURCE_DIR}/lib/gpu_dem/include)
 target_link_libraries(lammps PRIVATE Eigen3::Eigen)
 # flags for our sources only, so that LAMMPS's own objects keep their compile lines (ccache hits)

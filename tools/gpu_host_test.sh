@@ -21,5 +21,6 @@ cmake -S "$root" -B /tmp/dem-build "${gen[@]}" -DCMAKE_BUILD_TYPE=Release \
 cmake --build /tmp/dem-build -j "$(nproc)" > "$out/build.log" 2>&1 || { grep -B2 -A5 -i error "$out/build.log" | head -60; exit 1; }
 echo dem/info | /tmp/dem-build/lmp -log none 2>&1 | tee "$out/dem_info.txt"
 cd /tmp/dem-build
-ctest -L gpu -V 2>&1 | tee "$out/ctest_gpu.log" | grep -E "bit-identical|Test +#|tests passed|Skipped|SKIPPED|Failed" 
-ctest -j 8 -L "unit|lammps|python" 2>&1 | tee "$out/ctest_cpu.log" | tail -12
+ctest -L gpu -V --timeout 1800 2>&1 | tee "$out/ctest_gpu.log" | grep -E "bit-identical|difference|tension|restart|Test +#|tests passed|Skipped|SKIPPED|Failed|Error|error|assert|passed|failed"
+# DEMC_GPU_ONLY=1: the GPU tests only (saves device time)
+[ "${DEMC_GPU_ONLY:-0}" = 1 ] || ctest -j 8 -L "unit|lammps|python" 2>&1 | tee "$out/ctest_cpu.log" | tail -12

@@ -33,6 +33,15 @@ class BondDEMInterface : public BondDEMLinkTyped<InterfaceLinkParams> {
   static Params parse_coeff(class LAMMPS *, int narg, char **arg);
   static double max_link_stretch(const Params &);
   double single(int, double, int, int, double &) override;
+  bool device_params(int type, demc::AnyLinkParams &out) const override
+  {
+    if (type <= 0 || type > atom->nbondtypes || !setflag[type]) return false;
+    out = demc::AnyLinkParams{};
+    out.law = demc::LAW_INTERFACE;
+    out.iface = params[type].law;
+    out.steel_type = params[type].steel_type;
+    return true;
+  }
   void links_created() override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;

@@ -120,6 +120,23 @@ void BondDEMLink::record_event(int event, int i1, int i2, double li, const demc:
   fix_breaks->add_data(rec, i1, i2);
 }
 
+// a link event of bond-list entry n found by the device-resident step: the breaks/local
+// record (made by the owner of the lower-ID DE, as compute_links does) and the deletion
+void BondDEMLink::device_event(int n, int i1, int i2, int event, double time, const double *pos,
+                               int removed)
+{
+  const int nlocal = atom->nlocal;
+  if (fix_breaks && i1 < nlocal) {
+    double rec[BRK_N] = {(double) atom->tag[i1], (double) atom->tag[i2], time, (double) event,
+                         pos[0], pos[1], pos[2]};
+    fix_breaks->add_data(rec, i1, i2);
+  }
+  if (removed) {
+    neighbor->bondlist[n][2] = 0;
+    process_broken(i1, i2);
+  }
+}
+
 /* ----------------------------------------------------------------------
    reference state of links made by other commands (create_bonds, data files, fix bond/create):
    D0 from the current distance, S from the surface setting

@@ -45,6 +45,14 @@ class BondDEMLink : public BondBPM, public DEMC::LinkStyle {
   int surface_mode() const override { return surface; }
   void set_link_reference(int i, int m, double D0, double S) override;
 
+  // for run style verlet/gpu: the history rows of the bond list (bondstore, contiguous,
+  // history_size() doubles per bond) and the host side of a link event found on the device
+  int history_size() const { return nhistory; }
+  double **history_rows() { return fix_bond_history->bondstore; }
+  const char *breaks_fix_id() const { return id_fix_breaks; }
+  int breaks_period() const { return breaks_freq; }
+  void device_event(int n, int i1, int i2, int event, double time, const double *pos, int removed);
+
  protected:
   int surface;    // SurfaceMode for links without a stored reference
   int acc_index;

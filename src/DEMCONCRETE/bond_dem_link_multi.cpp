@@ -23,92 +23,35 @@ using namespace DEMC;
 using Multi = BondDEMLinkMulti;
 
 namespace {
-constexpr int NH = demc::INTERFACE_STATE_SIZE;
-static_assert(demc::LINK_STATE_SIZE <= NH && demc::STEEL_STATE_SIZE <= NH,
-              "the dem/link history must hold every law's state");
+constexpr int NH = demc::ANY_LINK_HISTORY;
 
-struct MultiState {
-  double h[NH];
-};
-struct MultiResult {
-  demc::vec3 F, Ti, Tj, n;
-  double Kn, Ks, Kr, Ktw, li, lj, e_el, w_frac, w_fric, w_plast;
-  int event, removed;
-};
-
-// the fields compute_links needs, from any law's result
-template <class R> MultiResult common(const R &r, double Kr, double Ktw)
-{
-  MultiResult m{};
-  m.F = r.F;
-  m.Ti = r.Ti;
-  m.Tj = r.Tj;
-  m.n = r.n;
-  m.Kn = r.Kn;
-  m.Ks = r.Ks;
-  m.Kr = Kr;
-  m.Ktw = Ktw;
-  m.li = r.li;
-  m.lj = r.lj;
-  m.e_el = r.e_el;
-  m.event = r.event;
-  m.removed = r.removed;
-  return m;
-}
-
-// a law's State from the first doubles of the dem/link history
-template <class State> State state_of(const MultiState &s)
-{
-  State st;
-  std::memcpy(&st, s.h, sizeof(State));
-  return st;
-}
-
+// the law of each bond type through the dispatch the device-resident step uses too
 struct MultiLaw {
-  using Params = Multi::MultiParams;
-  using State = MultiState;
-  static MultiResult step(const Params &p, const demc::PairKin &k, State &s, double dt, int itype,
-                          int jtype)
+  using Params = demc::AnyLinkParams;
+  struct State {
+    double h[NH];
+  };
+  static demc::AnyLinkResult step(const Params &p, const demc::PairKin &k, State &s, double dt,
+                                  int itype, int jtype)
   {
-    MultiResult m;
-    if (p.law == Multi::LAW_CONCRETE) {
-      auto st = state_of<ConcreteLaw::State>(s);
-      const auto r = ConcreteLaw::step(p.concrete, k, st, dt, itype, jtype);
-      std::memcpy(s.h, &st, sizeof(st));
-      m = common(r, r.Kr, r.Ktw);
-      m.w_frac = r.w_frac;
-      m.w_fric = r.w_fric;
-    } else if (p.law == Multi::LAW_STEEL) {
-      auto st = state_of<SteelLaw::State>(s);
-      const auto r = SteelLaw::step(p.steel, k, st, dt, itype, jtype);
-      std::memcpy(s.h, &st, sizeof(st));
-      m = common(r, r.Kr, r.Ktw);
-      m.w_frac = r.w_frac;
-      m.w_plast = r.w_plast;
-    } else {
-      auto st = state_of<InterfaceLaw::State>(s);
-      const auto r = InterfaceLaw::step(p.iface, k, st, dt, itype, jtype);
-      std::memcpy(s.h, &st, sizeof(st));
-      m = common(r, r.Kr, r.Ktw);
-      m.w_frac = r.w_frac;
-      m.w_fric = r.w_fric;
-    }
-    return m;
+    return demc::any_link_step(p, k, s.h, dt, itype, jtype);
   }
-  static int state_class(const Params &p, const State &s)
-  {
-    if (p.law == Multi::LAW_CONCRETE)
-      return ConcreteLaw::state_class(p.concrete, state_of<ConcreteLaw::State>(s));
-    if (p.law == Multi::LAW_STEEL) return SteelLaw::state_class(p.steel, state_of<SteelLaw::State>(s));
-    return InterfaceLaw::state_class(p.iface, state_of<InterfaceLaw::State>(s));
-  }
-  static void tally(double **acc, int i1, int i2, int nlocal, const MultiResult &r)
+  static int state_class(const Params &p, const State &s) { return demc::any_link_class(p, s.h); }
+  static void tally(double **acc, int i1, int i2, int nlocal, const demc::AnyLinkResult &r)
   {
     tally_pair(acc, ACC_WFRAC, i1, i2, nlocal, r.w_frac);
     tally_pair(acc, ACC_WFRIC, i1, i2, nlocal, r.w_fric);
     tally_pair(acc, ACC_WPLAST, i1, i2, nlocal, r.w_plast);
   }
 };
+
+// a law's State from the first doubles of the dem/link history
+template <class State> State state_of(const double *h)
+{
+  State st;
+  std::memcpy(&st, h, sizeof(State));
+  return st;
+}
 }    // namespace
 
 BondDEMLinkMulti::BondDEMLinkMulti(LAMMPS *_lmp) : BondDEMInterface(_lmp, "HISTORY_DEM_LINK") {}
@@ -117,6 +60,25 @@ void BondDEMLinkMulti::allocate()
 {
   BondDEMInterface::allocate();
   mparams.assign(atom->nbondtypes + 1, MultiParams{});
+  aparams.assign(atom->nbondtypes + 1, demc::AnyLinkParams{});
+}
+
+demc::AnyLinkParams Multi::any_params(const MultiParams &p)
+{
+  demc::AnyLinkParams a{};
+  a.law = p.law;
+  a.concrete = p.concrete;
+  a.steel = p.steel;
+  a.iface = p.iface.law;
+  a.steel_type = p.iface.steel_type;
+  return a;
+}
+
+bool Multi::device_params(int type, demc::AnyLinkParams &out) const
+{
+  if (type <= 0 || type > atom->nbondtypes || !setflag[type]) return false;
+  out = aparams[type];
+  return true;
 }
 
 /* ----------------------------------------------------------------------
@@ -152,6 +114,7 @@ void BondDEMLinkMulti::coeff(int narg, char **arg)
   for (int i = ilo; i <= ihi; i++) {
     mparams[i] = p;
     params[i] = p.iface;    // the interface machinery (links_created) reads these
+    aparams[i] = any_params(p);
     setflag[i] = 1;
     count++;
     max_stretch = std::fmax(max_stretch, stretch);
@@ -161,7 +124,7 @@ void BondDEMLinkMulti::coeff(int narg, char **arg)
 
 void BondDEMLinkMulti::compute(int eflag, int vflag)
 {
-  compute_links<MultiLaw>(eflag, vflag, mparams.data());
+  compute_links<MultiLaw>(eflag, vflag, aparams.data());
   if (update->setupflag) check_interface_references();
 }
 
@@ -184,12 +147,10 @@ void BondDEMLinkMulti::init_history(int type, double *h, double D0, double S)
 
 bool BondDEMLinkMulti::history_intact(int type, const double *h) const
 {
-  MultiState s;
-  std::memcpy(s.h, h, sizeof(s.h));
   const int law = mparams[type].law;
-  if (law == LAW_CONCRETE) return ConcreteLaw::intact(state_of<ConcreteLaw::State>(s));
-  if (law == LAW_STEEL) return SteelLaw::intact(state_of<SteelLaw::State>(s));
-  return InterfaceLaw::intact(state_of<InterfaceLaw::State>(s));
+  if (law == LAW_CONCRETE) return ConcreteLaw::intact(state_of<ConcreteLaw::State>(h));
+  if (law == LAW_STEEL) return SteelLaw::intact(state_of<SteelLaw::State>(h));
+  return InterfaceLaw::intact(state_of<InterfaceLaw::State>(h));
 }
 
 /* ----------------------------------------------------------------------
@@ -218,5 +179,8 @@ void BondDEMLinkMulti::read_params(FILE *fp)
   }
   MPI_Bcast(&mparams[1], sizeof(MultiParams) * atom->nbondtypes, MPI_BYTE, 0, world);
   MPI_Bcast(&setflag[1], atom->nbondtypes, MPI_INT, 0, world);
-  for (int i = 1; i <= atom->nbondtypes; i++) params[i] = mparams[i].iface;
+  for (int i = 1; i <= atom->nbondtypes; i++) {
+    params[i] = mparams[i].iface;
+    aparams[i] = any_params(mparams[i]);
+  }
 }

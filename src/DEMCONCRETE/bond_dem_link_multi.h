@@ -12,6 +12,7 @@ BondStyle(dem/link,BondDEMLinkMulti);
 #define LMP_BOND_DEM_LINK_MULTI_H
 
 #include "bond_dem_interface.h"
+#include "demc/any_link.h"
 #include "demc/concrete_link.h"
 #include "demc/steel_link.h"
 
@@ -25,7 +26,12 @@ namespace LAMMPS_NS {
 // re-neighbouring in LAMMPS 4Feb2025 (doc/developer.md).
 class BondDEMLinkMulti : public BondDEMInterface {
  public:
-  enum Law { LAW_NONE = 0, LAW_CONCRETE = 1, LAW_STEEL = 2, LAW_INTERFACE = 3 };
+  enum Law {
+    LAW_NONE = demc::LAW_NONE,
+    LAW_CONCRETE = demc::LAW_CONCRETE,
+    LAW_STEEL = demc::LAW_STEEL,
+    LAW_INTERFACE = demc::LAW_INTERFACE
+  };
   struct MultiParams {
     int law;
     demc::ConcreteParams concrete;
@@ -37,9 +43,12 @@ class BondDEMLinkMulti : public BondDEMInterface {
   void compute(int, int) override;
   void coeff(int, char **) override;
   double single(int, double, int, int, double &) override;
+  bool device_params(int type, demc::AnyLinkParams &out) const override;
 
  protected:
   std::vector<MultiParams> mparams;
+  std::vector<demc::AnyLinkParams> aparams;    // the same, in the form the dispatch takes
+  static demc::AnyLinkParams any_params(const MultiParams &);
 
   void allocate() override;
   void init_history(int type, double *h, double D0, double S) override;

@@ -6,6 +6,8 @@
 #ifndef LMP_DEM_LINK_STYLE_H
 #define LMP_DEM_LINK_STYLE_H
 
+#include "demc/any_link.h"
+
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -33,6 +35,9 @@ namespace DEMC {
     // called by create_links once all new links exist (ghosts current), for reference data
     // that depends on a DE's other links
     virtual void links_created() {}
+    // the law and coefficients of bond type 'type' for the device-resident step; false when
+    // the type has no coefficients of this style
+    virtual bool device_params(int type, demc::AnyLinkParams &out) const = 0;
   };
 
   // the DEMCONCRETE link style behind bond type btype (also under bond_style hybrid), or null

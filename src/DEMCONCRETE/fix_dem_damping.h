@@ -26,6 +26,7 @@ class FixDEMDamping : public Fix {
   void setup(int) override;
   void post_force(int) override;
   double compute_scalar() override;
+  double damping_lambda() const { return lambda; }
 
  private:
   double lambda;

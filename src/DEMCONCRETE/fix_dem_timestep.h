@@ -38,6 +38,22 @@ class FixDEMTimestep : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
 
+  // for run style verlet/gpu: the settings, the per-DE sums, and the critical time it found
+  void settings(double &s, double &g, double &mx, double &mn) const
+  {
+    s = safety;
+    g = growth;
+    mx = dtmax;
+    mn = dtmin;
+  }
+  double **stiffness(int rot) { return rot ? kr : kt; }
+  void set_critical(double tc, tagint who)
+  {
+    tc_last = tc;
+    tc_atom = who;
+    started = 1;
+  }
+
   // called by the link and contact styles for each DE of an interaction; i may be a ghost
   // only when the caller's forces are reverse-communicated (newton_pair on)
   void add(int i, const demc::vec3 &n, double Kn, double Ks, double l, double Kroll, double Ktw)

@@ -37,6 +37,10 @@ class PairDEMContact : public PairGranHookeHistory {
 
   double contacts_local() const { return ncontact_local; }
   double contact_elastic_energy() const { return e_el_local; }
+  // for run style verlet/gpu
+  const std::vector<demc::ContactParams> &contact_table() const { return params; }
+  int freeze_bit() const { return freeze_group_bit; }
+  class FixNeighHistory *history_fix() const { return fix_history; }
 
  protected:
   std::vector<demc::ContactParams> params;    // (ntypes+1)^2, symmetric

@@ -1,0 +1,123 @@
+// The device-resident DEM step: DE state, link list with its history, contact candidates with
+// theirs, and the kernels of a whole time step (velocity-Verlet integration of rigid spheres,
+// link and contact laws through the demc:: host-and-device functions, per-DE accumulation,
+// gravity / set-force / local damping, stiffness sums and the adaptive time step). Plain C++
+// interface (no CUDA types) for the LAMMPS run style verlet/gpu; every call throws
+// std::runtime_error naming the CUDA call or kernel that failed.
+#ifndef GPU_DEM_ENGINE_H
+#define GPU_DEM_ENGINE_H
+
+#include "demc/any_link.h"
+#include "demc/contact.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace gpu_dem {
+
+// columns of the per-DE accumulators (DEMC::AtomAcc of the LAMMPS package)
+enum AccColumn {
+  A_NLINK0 = 0, A_WFRAC, A_WFRIC, A_WDAMP, A_NBREAK_T, A_NBREAK_S, A_NSEP, A_WPLAST, A_WVISC,
+  A_N
+};
+
+// per-DE operations of the host fixes the device runs, in the fixes' order
+struct Op {
+  enum Kind { NVE_SPHERE = 0, SETFORCE = 1, GRAVITY = 2, DAMPING = 3, FREEZE = 4 };
+  int kind;
+  int groupbit;
+  double v[3];       // SETFORCE: values; GRAVITY: acceleration
+  int set[3];        // SETFORCE: 1 where the component is set
+  double lambda;     // DAMPING
+};
+
+struct Settings {
+  int ntypes;                 // atom types (contact table is (ntypes+1)^2)
+  double ftm2v;
+  double inertia;             // nve/sphere moment of inertia prefactor (0.4)
+  int newton_pair, newton_bond;
+  int freeze_bit;             // pair's freeze group bit (0: none)
+  double trigger_sq;          // re-neighbouring trigger (skin/2)^2
+  int dt_fix;                 // 1: adaptive step (fix dem/timestep)
+  int dt_groupbit;
+  double safety, growth, dtmax, dtmin;
+  int deterministic;          // 1: per-DE gather in CPU order, 0: atomics
+};
+
+struct Event {
+  int link;        // index in the uploaded link list
+  int event;       // demc::LinkEvent
+  int removed;     // 1: the link was deleted
+  double time;
+  double pos[3];   // x_i1 + li n
+};
+
+// what the host learns after each step's synchronisation
+struct StepStatus {
+  double dt;         // step size the next (already started) step uses
+  double tc;         // critical time of the last evaluation
+  int tc_index;      // DE (local index) that set it, -1 if none
+  int reneighbor;    // 1: some DE moved beyond the trigger since the lists were built
+  int error;         // 0 ok, 1 negative/NaN stiffness at DE error_index, 2 dt below min
+  int error_index;
+  int nevents;       // events waiting (download_events)
+};
+
+class Engine {
+ public:
+  explicit Engine(int device);
+  ~Engine();
+  Engine(const Engine &) = delete;
+  Engine &operator=(const Engine &) = delete;
+
+  std::string device_name() const;
+  // bytes of device memory held now
+  size_t memory_bytes() const;
+
+  void configure(const Settings &s, const std::vector<Op> &ops,
+                 const std::vector<demc::AnyLinkParams> &link_types,
+                 const std::vector<demc::ContactParams> &contact_table);
+
+  // DEs: rows [0, nlocal) owned, [nlocal, nall) ghosts; row-major n x 3 vectors, acc nlocal x A_N
+  void upload_atoms(int nlocal, int nall, const double *x, const double *v, const double *omega,
+                    const double *f, const double *torque, const double *radius,
+                    const double *rmass, const int *type, const int *mask, const double *acc,
+                    const int *dsign);
+  void download_atoms(double *x, double *v, double *omega, double *f, double *torque,
+                      double *acc, int *dsign);
+  void download_owned_kinematics(double *x, double *v, double *omega);
+  void upload_ghost_kinematics(const double *x, const double *v, const double *omega);
+  void download_forces(double *f, double *torque, double *kt, double *kr);
+  void upload_forces(const double *f, const double *torque, const double *kt, const double *kr);
+
+  // links: i1 has the lower atom ID; hist rows of nh doubles (padded to ANY_LINK_HISTORY);
+  // cand[l]: contact candidate of the same pair, or -1
+  void upload_links(int nl, const int *i1, const int *i2, const int *type, const double *hist,
+                    int nh, const int *cand);
+  void download_link_history(double *hist, int nh);
+
+  // contact candidates: a has the lower atom ID; owner_is_a: the neighbour list's i is a;
+  // fs: stored shear force on b (a-b orientation); linked: held by a link (no contact)
+  void upload_contacts(int nc, const int *a, const int *b, const int *owner_is_a,
+                       const double *fs, const int *touch, const int *linked);
+  void download_contacts(double *fs, int *touch);
+
+  void set_dt(double dt);
+  // first half of a step: velocity half-step, positions, re-neighbouring check (asynchronous)
+  void begin_step();
+  // interactions of the current positions; time = simulated time (for events)
+  void compute_forces(double time);
+  // the fixes' forces, second velocity half-step, stiffness sums -> next dt (asynchronous)
+  void finish_step();
+  // wait for the device and report
+  StepStatus status();
+  void download_events(std::vector<Event> &ev);    // and clears them
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> d;
+};
+
+}    // namespace gpu_dem
+#endif

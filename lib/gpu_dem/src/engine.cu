@@ -1,0 +1,867 @@
+// Device-resident DEM step (see gpu_dem/engine.h). The arithmetic of every kernel is the one of
+// the CPU styles, in the same order, so that with the deterministic gather a GPU step gives the
+// CPU step's bits: the same demc:: law functions, no FMA contraction (--fmad=false), and
+// per-DE sums taken over the interactions in the order LAMMPS's force loops visit them
+// (contacts in neighbour-list order, then links in bond-list order).
+#include "gpu_dem/engine.h"
+
+#include "demc/stiffness.h"
+
+#include <cuda_runtime.h>
+
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace gpu_dem {
+
+namespace {
+
+  constexpr int NH = demc::ANY_LINK_HISTORY;
+  constexpr int BLOCK = 256;
+
+  void check(cudaError_t err, const char *what)
+  {
+    if (err != cudaSuccess) {
+      cudaGetLastError();
+      throw std::runtime_error(std::string(what) + ": " + cudaGetErrorString(err));
+    }
+  }
+  void check_kernel(const char *name)
+  {
+    check(cudaGetLastError(), (std::string("kernel ") + name).c_str());
+  }
+  int blocks(int n) { return n > 0 ? (n + BLOCK - 1) / BLOCK : 1; }
+
+  // a device array that grows (never shrinks) to the size asked
+  template <class T> struct DevArray {
+    T *p = nullptr;
+    size_t cap = 0;
+    size_t *total = nullptr;
+    void reserve(size_t n, const char *what)
+    {
+      if (n <= cap) return;
+      if (p) cudaFree(p);
+      p = nullptr;
+      if (total) *total -= cap * sizeof(T);
+      size_t want = n + n / 8 + 16;
+      check(cudaMalloc(&p, want * sizeof(T)), what);
+      cap = want;
+      if (total) *total += cap * sizeof(T);
+    }
+    void upload(const T *h, size_t n, const char *what)
+    {
+      reserve(n, what);
+      if (n) check(cudaMemcpy(p, h, n * sizeof(T), cudaMemcpyHostToDevice), what);
+    }
+    void download(T *h, size_t n, const char *what) const
+    {
+      if (n) check(cudaMemcpy(h, p, n * sizeof(T), cudaMemcpyDeviceToHost), what);
+    }
+    ~DevArray()
+    {
+      if (p) cudaFree(p);
+    }
+  };
+
+  struct DevStatus {
+    double dt, tc;
+    int tc_index, reneighbor, error, error_index, nevents;
+  };
+
+  // what a link or a contact gives its two DEs this step (deterministic gather)
+  struct PairOut {
+    demc::vec3 F, Ti, Tj, n;
+    double Kn, Ks, Kr, Ktw, li, lj;
+    double w0, w1, w2;    // links: w_frac w_fric w_plast; contacts: w_fric w_damp -
+    int event;            // links: LinkEvent of the step
+    int active;           // 1: force and stiffness apply
+    int evaluated;        // 1: the law ran (energies are valid)
+  };
+
+  struct Params {
+    Settings s;
+    const Op *ops;
+    int nops;
+    const demc::AnyLinkParams *lp;
+    const demc::ContactParams *cp;
+  };
+
+  __device__ inline demc::PairKin kin_of(const double *x, const double *v, const double *w,
+                                         const double *r, int i, int j)
+  {
+    demc::PairKin k;
+    k.d = demc::vec3{x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]};
+    k.vi = demc::vec3{v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+    k.vj = demc::vec3{v[3 * j], v[3 * j + 1], v[3 * j + 2]};
+    k.wi = demc::vec3{w[3 * i], w[3 * i + 1], w[3 * i + 2]};
+    k.wj = demc::vec3{w[3 * j], w[3 * j + 1], w[3 * j + 2]};
+    k.Ri = r[i];
+    k.Rj = r[j];
+    return k;
+  }
+
+  __device__ inline void add3(double *a, demc::vec3 b)
+  {
+    a[0] += b.x;
+    a[1] += b.y;
+    a[2] += b.z;
+  }
+  __device__ inline void atomic_add3(double *a, demc::vec3 b)
+  {
+    atomicAdd(a, b.x);
+    atomicAdd(a + 1, b.y);
+    atomicAdd(a + 2, b.z);
+  }
+
+  // ---------------------------------------------------------------- first half step
+
+  __global__ void k_initial(Params P, int nlocal, const double *dtp, double *x, double *v,
+                            double *w, const double *f, const double *t, const double *radius,
+                            const double *rmass, const int *mask, const double *xhold,
+                            DevStatus *st)
+  {
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i >= nlocal) return;
+    const double dt = *dtp;
+    const double dtv = dt;
+    const double dtf = 0.5 * dt * P.s.ftm2v;
+    const double dtfrotate = dtf / P.s.inertia;
+    for (int o = 0; o < P.nops; o++) {
+      const Op &op = P.ops[o];
+      if (op.kind != Op::NVE_SPHERE || !(mask[i] & op.groupbit)) continue;
+      const double dtfm = dtf / rmass[i];
+      for (int d = 0; d < 3; d++) v[3 * i + d] += dtfm * f[3 * i + d];
+      for (int d = 0; d < 3; d++) x[3 * i + d] += dtv * v[3 * i + d];
+      const double dtirotate = dtfrotate / (radius[i] * radius[i] * rmass[i]);
+      for (int d = 0; d < 3; d++) w[3 * i + d] += dtirotate * t[3 * i + d];
+    }
+    const double dx = x[3 * i] - xhold[3 * i], dy = x[3 * i + 1] - xhold[3 * i + 1],
+                 dz = x[3 * i + 2] - xhold[3 * i + 2];
+    if (dx * dx + dy * dy + dz * dz > P.s.trigger_sq) st->reneighbor = 1;
+  }
+
+  // ---------------------------------------------------------------- interactions
+
+  template <bool ATOMIC>
+  __global__ void k_contacts(Params P, int nc, int nlocal, const double *dtp, const int *ca,
+                             const int *cb, const int *cown, double *cfs, int *ctouch,
+                             const int *clinked, const double *x, const double *v,
+                             const double *w, const double *radius, const double *rmass,
+                             const int *type, const int *mask, PairOut *out, double *f,
+                             double *t, double *kt, double *kr, double *acc)
+  {
+    const int c = blockIdx.x * blockDim.x + threadIdx.x;
+    if (c >= nc) return;
+    PairOut o;
+    o.active = 0;
+    o.evaluated = 0;
+    o.w0 = o.w1 = o.w2 = 0.0;
+    o.event = 0;
+    const int a = ca[c], b = cb[c];
+    bool skip = clinked[c] != 0;
+    if (!skip) {
+      const double dx = x[3 * b] - x[3 * a], dy = x[3 * b + 1] - x[3 * a + 1],
+                   dz = x[3 * b + 2] - x[3 * a + 2];
+      const double radsum = radius[a] + radius[b];
+      skip = dx * dx + dy * dy + dz * dz >= radsum * radsum && !ctouch[c];
+    }
+    if (skip) {
+      if (!ATOMIC) out[c] = o;
+      return;
+    }
+    demc::ContactState cs{demc::vec3{cfs[3 * c], cfs[3 * c + 1], cfs[3 * c + 2]}};
+    const demc::PairKin kin = kin_of(x, v, w, radius, a, b);
+    double meff = rmass[a] * rmass[b] / (rmass[a] + rmass[b]);
+    if (mask[a] & P.s.freeze_bit) meff = rmass[b];
+    if (mask[b] & P.s.freeze_bit) meff = rmass[a];
+    const int nt1 = P.s.ntypes + 1;
+    const demc::ContactResult r =
+        demc::contact_step(P.cp[type[a] * nt1 + type[b]], kin, meff, cs, *dtp);
+    cfs[3 * c] = cs.Fs.x;
+    cfs[3 * c + 1] = cs.Fs.y;
+    cfs[3 * c + 2] = cs.Fs.z;
+    ctouch[c] = r.touching;
+    o.evaluated = 1;
+    o.w0 = r.w_fric;
+    o.w1 = r.w_damp;
+    o.active = r.touching;
+    if (!ATOMIC) {
+      o.F = r.F;
+      o.Ti = r.Ti;
+      o.Tj = r.Tj;
+      o.n = r.n;
+      o.Kn = r.Kn;
+      o.Ks = r.Ks;
+      o.Kr = o.Ktw = 0.0;
+      o.li = r.li;
+      o.lj = r.lj;
+      out[c] = o;
+      return;
+    }
+    // atomics: the same contributions, summed in whatever order the threads come
+    const int own = cown[c] ? a : b;
+    if (P.s.newton_pair) {
+      atomicAdd(&acc[own * A_N + A_WFRIC], r.w_fric);
+      atomicAdd(&acc[own * A_N + A_WVISC], r.w_damp);
+    } else {
+      if (a < nlocal && r.w_fric != 0.0) atomicAdd(&acc[a * A_N + A_WFRIC], 0.5 * r.w_fric);
+      if (b < nlocal && r.w_fric != 0.0) atomicAdd(&acc[b * A_N + A_WFRIC], 0.5 * r.w_fric);
+      if (a < nlocal && r.w_damp != 0.0) atomicAdd(&acc[a * A_N + A_WVISC], 0.5 * r.w_damp);
+      if (b < nlocal && r.w_damp != 0.0) atomicAdd(&acc[b * A_N + A_WVISC], 0.5 * r.w_damp);
+    }
+    if (!r.touching) return;
+    double kd[3] = {0, 0, 0}, rd[3] = {0, 0, 0};
+    if (P.s.newton_pair || a < nlocal) {
+      atomic_add3(&f[3 * a], -r.F);
+      atomic_add3(&t[3 * a], r.Ti);
+      demc::add_stiffness(kd, rd, r.n, r.Kn, r.Ks, r.li, 0.0, 0.0);
+      for (int d = 0; d < 3; d++) {
+        atomicAdd(&kt[3 * a + d], kd[d]);
+        atomicAdd(&kr[3 * a + d], rd[d]);
+      }
+    }
+    if (P.s.newton_pair || b < nlocal) {
+      atomic_add3(&f[3 * b], r.F);
+      atomic_add3(&t[3 * b], r.Tj);
+      for (int d = 0; d < 3; d++) kd[d] = rd[d] = 0.0;
+      demc::add_stiffness(kd, rd, r.n, r.Kn, r.Ks, r.lj, 0.0, 0.0);
+      for (int d = 0; d < 3; d++) {
+        atomicAdd(&kt[3 * b + d], kd[d]);
+        atomicAdd(&kr[3 * b + d], rd[d]);
+      }
+    }
+  }
+
+  template <bool ATOMIC>
+  __global__ void k_links(Params P, int nl, int nlocal, const double *dtp, double time,
+                          const int *li1, const int *li2, int *ltype, double *hist,
+                          const int *lcand, int *clinked, const double *x, const double *v,
+                          const double *w, const double *radius, const int *type,
+                          PairOut *out, Event *events, int evcap, DevStatus *st, double *f,
+                          double *t, double *kt, double *kr, double *acc)
+  {
+    const int l = blockIdx.x * blockDim.x + threadIdx.x;
+    if (l >= nl) return;
+    PairOut o;
+    o.active = 0;
+    o.evaluated = 0;
+    o.event = 0;
+    o.w0 = o.w1 = o.w2 = 0.0;
+    const int bt = ltype[l];
+    if (bt <= 0) {
+      if (!ATOMIC) out[l] = o;
+      return;
+    }
+    const int i1 = li1[l], i2 = li2[l];
+    double h[NH];
+    for (int k = 0; k < NH; k++) h[k] = hist[(size_t) k * nl + l];
+    const demc::PairKin kin = kin_of(x, v, w, radius, i1, i2);
+    const demc::AnyLinkResult r = demc::any_link_step(P.lp[bt], kin, h, *dtp, type[i1], type[i2]);
+    for (int k = 0; k < NH; k++) hist[(size_t) k * nl + l] = h[k];
+    o.evaluated = 1;
+    o.w0 = r.w_frac;
+    o.w1 = r.w_fric;
+    o.w2 = r.w_plast;
+    o.event = r.event;
+    if (r.event != demc::EV_NONE) {
+      const int e = atomicAdd(&st->nevents, 1);
+      if (e < evcap) {
+        Event &ev = events[e];
+        ev.link = l;
+        ev.event = r.event;
+        ev.removed = r.removed;
+        ev.time = time;
+        ev.pos[0] = x[3 * i1] + r.li * r.n.x;
+        ev.pos[1] = x[3 * i1 + 1] + r.li * r.n.y;
+        ev.pos[2] = x[3 * i1 + 2] + r.li * r.n.z;
+      }
+    }
+    if (r.removed) {
+      ltype[l] = 0;
+      if (lcand[l] >= 0) clinked[lcand[l]] = 0;    // the pair may touch from the next step
+    } else {
+      o.active = 1;
+    }
+    if (!ATOMIC) {
+      o.F = r.F;
+      o.Ti = r.Ti;
+      o.Tj = r.Tj;
+      o.n = r.n;
+      o.Kn = r.Kn;
+      o.Ks = r.Ks;
+      o.Kr = r.Kr;
+      o.Ktw = r.Ktw;
+      o.li = r.li;
+      o.lj = r.lj;
+      out[l] = o;
+      return;
+    }
+    const int ends[2] = {i1, i2};
+    for (int e = 0; e < 2; e++) {
+      const int k = ends[e];
+      if (k >= nlocal) continue;
+      if (r.w_frac != 0.0) atomicAdd(&acc[k * A_N + A_WFRAC], 0.5 * r.w_frac);
+      if (r.w_fric != 0.0) atomicAdd(&acc[k * A_N + A_WFRIC], 0.5 * r.w_fric);
+      if (r.w_plast != 0.0) atomicAdd(&acc[k * A_N + A_WPLAST], 0.5 * r.w_plast);
+      if (r.event != demc::EV_NONE) {
+        const int col = r.event == demc::EV_BREAK_TENSION ? A_NBREAK_T
+            : r.event == demc::EV_BREAK_SHEAR             ? A_NBREAK_S
+                                                          : A_NSEP;
+        atomicAdd(&acc[k * A_N + col], 0.5);
+      }
+    }
+    if (r.removed) return;
+    for (int e = 0; e < 2; e++) {
+      const int k = ends[e];
+      if (!(P.s.newton_bond || k < nlocal)) continue;
+      atomic_add3(&f[3 * k], e ? r.F : -r.F);
+      atomic_add3(&t[3 * k], e ? r.Tj : r.Ti);
+      double kd[3] = {0, 0, 0}, rd[3] = {0, 0, 0};
+      demc::add_stiffness(kd, rd, r.n, r.Kn, r.Ks, e ? r.lj : r.li, r.Kr, r.Ktw);
+      for (int d = 0; d < 3; d++) {
+        atomicAdd(&kt[3 * k + d], kd[d]);
+        atomicAdd(&kr[3 * k + d], rd[d]);
+      }
+    }
+  }
+
+  // per DE: the interactions' contributions in the CPU's order; entries are (index << 1 | end)
+  // with end 0 for the lower-ID DE (i of the law), ascending index
+  __global__ void k_gather(Params P, int nall, int nlocal, const int *cstart, const int *centry,
+                           const PairOut *cout, const int *cown, const int *lstart,
+                           const int *lentry, const PairOut *lout, double *f, double *t,
+                           double *kt, double *kr, double *acc)
+  {
+    const int k = blockIdx.x * blockDim.x + threadIdx.x;
+    if (k >= nall) return;
+    double fs[3] = {0, 0, 0}, ts[3] = {0, 0, 0}, ks[3] = {0, 0, 0}, rs[3] = {0, 0, 0};
+    const bool owned = k < nlocal;
+    double *ak = owned ? &acc[k * A_N] : nullptr;
+    for (int e = cstart[k]; e < cstart[k + 1]; e++) {
+      const int c = centry[e] >> 1, end = centry[e] & 1;
+      const PairOut &o = cout[c];
+      if (!o.evaluated) continue;
+      if (owned) {
+        if (P.s.newton_pair) {
+          if ((cown[c] != 0) == (end == 0)) {
+            ak[A_WFRIC] += o.w0;
+            ak[A_WVISC] += o.w1;
+          }
+        } else {
+          if (o.w0 != 0.0) ak[A_WFRIC] += 0.5 * o.w0;
+          if (o.w1 != 0.0) ak[A_WVISC] += 0.5 * o.w1;
+        }
+      }
+      if (!o.active) continue;
+      const demc::vec3 F = end ? o.F : -o.F;
+      const demc::vec3 T = end ? o.Tj : o.Ti;
+      add3(fs, F);
+      add3(ts, T);
+      demc::add_stiffness(ks, rs, o.n, o.Kn, o.Ks, end ? o.lj : o.li, 0.0, 0.0);
+    }
+    for (int e = lstart[k]; e < lstart[k + 1]; e++) {
+      const int l = lentry[e] >> 1, end = lentry[e] & 1;
+      const PairOut &o = lout[l];
+      if (!o.evaluated) continue;
+      if (owned) {
+        if (o.w0 != 0.0) ak[A_WFRAC] += 0.5 * o.w0;
+        if (o.w1 != 0.0) ak[A_WFRIC] += 0.5 * o.w1;
+        if (o.w2 != 0.0) ak[A_WPLAST] += 0.5 * o.w2;
+        if (o.event != demc::EV_NONE) {
+          const int col = o.event == demc::EV_BREAK_TENSION ? A_NBREAK_T
+              : o.event == demc::EV_BREAK_SHEAR             ? A_NBREAK_S
+                                                            : A_NSEP;
+          ak[col] += 0.5;
+        }
+      }
+      if (!o.active) continue;
+      add3(fs, end ? o.F : -o.F);
+      add3(ts, end ? o.Tj : o.Ti);
+      demc::add_stiffness(ks, rs, o.n, o.Kn, o.Ks, end ? o.lj : o.li, o.Kr, o.Ktw);
+    }
+    for (int d = 0; d < 3; d++) {
+      f[3 * k + d] = fs[d];
+      t[3 * k + d] = ts[d];
+      kt[3 * k + d] = ks[d];
+      kr[3 * k + d] = rs[d];
+    }
+  }
+
+  // ---------------------------------------------------------------- second half step
+
+  struct MinIdx {
+    double t2;
+    int idx;
+  };
+  __device__ inline MinIdx min_of(MinIdx a, MinIdx b)
+  {
+    if (b.t2 < a.t2 || (b.t2 == a.t2 && b.idx >= 0 && (a.idx < 0 || b.idx < a.idx))) return b;
+    return a;
+  }
+
+  __global__ void k_finish(Params P, int nlocal, const double *dtp, double *v, double *w,
+                           double *f, double *t, const double *omega_unused, const double *radius,
+                           const double *rmass, const int *mask, const double *kt,
+                           const double *kr, int *dsign, double *acc, MinIdx *blockmin)
+  {
+    (void) omega_unused;
+    __shared__ MinIdx sh[BLOCK];
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    MinIdx mine{1.0e300, -1};
+    if (i < nlocal) {
+      const double dt = *dtp;
+      const double dtf = 0.5 * dt * P.s.ftm2v;
+      const double dtfrotate = dtf / P.s.inertia;
+      // post_force of the fixes, in their order
+      for (int o = 0; o < P.nops; o++) {
+        const Op &op = P.ops[o];
+        if (!(mask[i] & op.groupbit)) continue;
+        if (op.kind == Op::FREEZE) {
+          for (int d = 0; d < 3; d++) f[3 * i + d] = t[3 * i + d] = 0.0;
+        } else if (op.kind == Op::SETFORCE) {
+          for (int d = 0; d < 3; d++)
+            if (op.set[d]) f[3 * i + d] = op.v[d];
+        } else if (op.kind == Op::GRAVITY) {
+          const double massone = rmass[i];
+          for (int d = 0; d < 3; d++) f[3 * i + d] += massone * op.v[d];
+        } else if (op.kind == Op::DAMPING) {
+          // fix dem/damping: opposes the velocity, proportional to the unbalanced force
+          double wd = 0.0;
+          int bits = 1 << 12;
+          for (int d = 0; d < 3; d++) {
+            const double df = op.lambda * fabs(f[3 * i + d]);
+            const double vv = v[3 * i + d];
+            const double sv = (vv > 0.0) - (vv < 0.0);
+            f[3 * i + d] -= df * sv;
+            wd += df * fabs(vv);
+            const double dtq = op.lambda * fabs(t[3 * i + d]);
+            const double ww = w[3 * i + d];
+            const double sw = (ww > 0.0) - (ww < 0.0);
+            t[3 * i + d] -= dtq * sw;
+            wd += dtq * fabs(ww);
+            bits |= (sv > 0.0 ? 1 : (sv < 0.0 ? 2 : 0)) << (2 * d);
+            bits |= (sw > 0.0 ? 1 : (sw < 0.0 ? 2 : 0)) << (2 * (d + 3));
+          }
+          dsign[i] = bits;
+          acc[i * A_N + A_WDAMP] += wd * dt;
+        }
+      }
+      // final_integrate of the integrators
+      for (int o = 0; o < P.nops; o++) {
+        const Op &op = P.ops[o];
+        if (op.kind != Op::NVE_SPHERE || !(mask[i] & op.groupbit)) continue;
+        const double dtfm = dtf / rmass[i];
+        for (int d = 0; d < 3; d++) v[3 * i + d] += dtfm * f[3 * i + d];
+        const double dtirotate = dtfrotate / (radius[i] * radius[i] * rmass[i]);
+        for (int d = 0; d < 3; d++) w[3 * i + d] += dtirotate * t[3 * i + d];
+      }
+      if (P.s.dt_fix && (mask[i] & P.s.dt_groupbit)) {
+        const double m = rmass[i];
+        const double inertia = 0.4 * m * radius[i] * radius[i];
+        mine.t2 = demc::critical_time_sq(m, inertia, &kt[3 * i], &kr[3 * i]);
+        mine.idx = i;
+      }
+    }
+    sh[threadIdx.x] = mine;
+    __syncthreads();
+    for (int s = BLOCK / 2; s > 0; s >>= 1) {
+      if (threadIdx.x < s) sh[threadIdx.x] = min_of(sh[threadIdx.x], sh[threadIdx.x + s]);
+      __syncthreads();
+    }
+    if (threadIdx.x == 0) blockmin[blockIdx.x] = sh[0];
+  }
+
+  // fix dem/timestep's reset_dt on the block minima (one block)
+  __global__ void k_new_dt(Params P, int nblocks, const MinIdx *blockmin, double *dtp,
+                           DevStatus *st)
+  {
+    __shared__ MinIdx sh[BLOCK];
+    MinIdx mine{1.0e300, -1};
+    for (int b = threadIdx.x; b < nblocks; b += BLOCK) mine = min_of(mine, blockmin[b]);
+    sh[threadIdx.x] = mine;
+    __syncthreads();
+    for (int s = BLOCK / 2; s > 0; s >>= 1) {
+      if (threadIdx.x < s) sh[threadIdx.x] = min_of(sh[threadIdx.x], sh[threadIdx.x + s]);
+      __syncthreads();
+    }
+    if (threadIdx.x != 0) return;
+    const MinIdx m = sh[0];
+    if (m.t2 < 0.0) {
+      st->error = 1;
+      st->error_index = m.idx;
+      return;
+    }
+    double tc = m.t2;
+    if (tc < 1.0e299) tc = sqrt(tc);
+    st->tc = tc;
+    st->tc_index = m.idx;
+    if (tc >= 1.0e299) return;    // free flight: keep the step
+    double dt = P.s.safety * tc;
+    dt = fmin(dt, P.s.growth * *dtp);
+    if (P.s.dtmax > 0.0) dt = fmin(dt, P.s.dtmax);
+    if (P.s.dtmin > 0.0 && dt < P.s.dtmin) {
+      st->error = 2;
+      st->error_index = m.idx;
+      return;
+    }
+    *dtp = dt;
+  }
+
+}    // namespace
+
+// ------------------------------------------------------------------------------------------
+
+struct Engine::Impl {
+  int device = 0;
+  size_t bytes = 0;
+  cudaStream_t stream = nullptr;
+  Settings s{};
+  DevArray<Op> ops;
+  int nops = 0;
+  DevArray<demc::AnyLinkParams> lp;
+  DevArray<demc::ContactParams> cp;
+
+  int nlocal = 0, nall = 0;
+  DevArray<double> x, v, w, f, t, radius, rmass, kt, kr, acc, xhold;
+  DevArray<int> type, mask, dsign;
+
+  int nl = 0;
+  DevArray<int> li1, li2, ltype, lcand;
+  DevArray<double> hist;
+  DevArray<PairOut> lout;
+  DevArray<int> lstart, lentry;
+
+  int nc = 0;
+  DevArray<int> ca, cb, cown, ctouch, clinked;
+  DevArray<double> cfs;
+  DevArray<PairOut> cout;
+  DevArray<int> cstart, centry;
+  std::vector<int> h_ca, h_cb;
+
+  DevArray<MinIdx> blockmin;
+  DevArray<double> dt;
+  DevArray<DevStatus> st;
+  DevStatus *h_st = nullptr;
+  DevArray<Event> events;
+  int evcap = 0;
+
+  Impl()
+  {
+    for (auto *a : {&x, &v, &w, &f, &t, &radius, &rmass, &kt, &kr, &acc, &xhold, &hist, &cfs})
+      a->total = &bytes;
+    for (auto *a : {&type, &mask, &dsign, &li1, &li2, &ltype, &lcand, &lstart, &lentry, &ca,
+                    &cb, &cown, &ctouch, &clinked, &cstart, &centry})
+      a->total = &bytes;
+    lout.total = cout.total = &bytes;
+    events.total = &bytes;
+  }
+
+  Params params() const { return Params{s, ops.p, nops, lp.p, cp.p}; }
+
+  // per-DE entry lists of a pair list, in pair order: (index << 1 | end)
+  void build_csr(int n, const int *ia, const int *ib, bool both_ghost_ends, DevArray<int> &start,
+                 DevArray<int> &entry, const char *what)
+  {
+    std::vector<int> cnt(nall + 1, 0);
+    auto keep = [&](int k) { return both_ghost_ends || k < nlocal; };
+    for (int p = 0; p < n; p++) {
+      if (keep(ia[p])) cnt[ia[p] + 1]++;
+      if (keep(ib[p])) cnt[ib[p] + 1]++;
+    }
+    for (int k = 0; k < nall; k++) cnt[k + 1] += cnt[k];
+    std::vector<int> ent(cnt[nall] > 0 ? cnt[nall] : 1), pos(cnt.begin(), cnt.end() - 1);
+    for (int p = 0; p < n; p++) {
+      if (keep(ia[p])) ent[pos[ia[p]]++] = p << 1;
+      if (keep(ib[p])) ent[pos[ib[p]]++] = (p << 1) | 1;
+    }
+    start.upload(cnt.data(), nall + 1, what);
+    entry.upload(ent.data(), ent.size(), what);
+  }
+};
+
+Engine::Engine(int device) : d(new Impl)
+{
+  int n = 0;
+  check(cudaGetDeviceCount(&n), "cudaGetDeviceCount");
+  if (device < 0 || device >= n)
+    throw std::runtime_error("CUDA device " + std::to_string(device) + " does not exist (" +
+                             std::to_string(n) + " visible)");
+  d->device = device;
+  check(cudaSetDevice(device), "cudaSetDevice");
+  check(cudaStreamCreateWithFlags(&d->stream, cudaStreamNonBlocking), "cudaStreamCreate");
+  check(cudaMallocHost(&d->h_st, sizeof(DevStatus)), "cudaMallocHost(status)");
+  d->st.reserve(1, "cudaMalloc(status)");
+  d->dt.reserve(1, "cudaMalloc(dt)");
+  DevStatus z{};
+  z.tc_index = -1;
+  check(cudaMemcpy(d->st.p, &z, sizeof(z), cudaMemcpyHostToDevice), "status init");
+}
+
+Engine::~Engine()
+{
+  if (d->stream) cudaStreamDestroy(d->stream);
+  if (d->h_st) cudaFreeHost(d->h_st);
+}
+
+std::string Engine::device_name() const
+{
+  cudaDeviceProp p;
+  if (cudaGetDeviceProperties(&p, d->device) != cudaSuccess) return "?";
+  return p.name;
+}
+
+size_t Engine::memory_bytes() const { return d->bytes; }
+
+void Engine::configure(const Settings &s, const std::vector<Op> &ops,
+                       const std::vector<demc::AnyLinkParams> &link_types,
+                       const std::vector<demc::ContactParams> &contact_table)
+{
+  d->s = s;
+  d->nops = (int) ops.size();
+  d->ops.upload(ops.data(), ops.size(), "upload fix operations");
+  d->lp.upload(link_types.data(), link_types.size(), "upload link parameters");
+  d->cp.upload(contact_table.data(), contact_table.size(), "upload contact parameters");
+}
+
+void Engine::upload_atoms(int nlocal, int nall, const double *x, const double *v,
+                          const double *omega, const double *f, const double *torque,
+                          const double *radius, const double *rmass, const int *type,
+                          const int *mask, const double *acc, const int *dsign)
+{
+  check(cudaStreamSynchronize(d->stream), "synchronise before upload");
+  d->nlocal = nlocal;
+  d->nall = nall;
+  const size_t n3 = 3 * (size_t) nall;
+  d->x.upload(x, n3, "upload x");
+  d->v.upload(v, n3, "upload v");
+  d->w.upload(omega, n3, "upload omega");
+  d->f.upload(f, n3, "upload f");
+  d->t.upload(torque, n3, "upload torque");
+  d->radius.upload(radius, nall, "upload radius");
+  d->rmass.upload(rmass, nall, "upload rmass");
+  d->type.upload(type, nall, "upload type");
+  d->mask.upload(mask, nall, "upload mask");
+  d->acc.upload(acc, (size_t) nlocal * A_N, "upload accumulators");
+  d->dsign.upload(dsign, nlocal, "upload damping signs");
+  d->kt.reserve(n3, "cudaMalloc kt");
+  d->kr.reserve(n3, "cudaMalloc kr");
+  d->xhold.upload(x, 3 * (size_t) nlocal, "upload xhold");
+  d->blockmin.reserve(blocks(nlocal), "cudaMalloc blockmin");
+  check(cudaMemset(&d->st.p->reneighbor, 0, sizeof(int)), "reset re-neighbouring flag");
+}
+
+void Engine::download_atoms(double *x, double *v, double *omega, double *f, double *torque,
+                            double *acc, int *dsign)
+{
+  check(cudaStreamSynchronize(d->stream), "synchronise before download");
+  const size_t n3 = 3 * (size_t) d->nall;
+  d->x.download(x, n3, "download x");
+  d->v.download(v, n3, "download v");
+  d->w.download(omega, n3, "download omega");
+  d->f.download(f, n3, "download f");
+  d->t.download(torque, n3, "download torque");
+  d->acc.download(acc, (size_t) d->nlocal * A_N, "download accumulators");
+  d->dsign.download(dsign, d->nlocal, "download damping signs");
+}
+
+void Engine::download_owned_kinematics(double *x, double *v, double *omega)
+{
+  check(cudaStreamSynchronize(d->stream), "synchronise before download");
+  const size_t n3 = 3 * (size_t) d->nlocal;
+  d->x.download(x, n3, "download x");
+  d->v.download(v, n3, "download v");
+  d->w.download(omega, n3, "download omega");
+}
+
+void Engine::upload_ghost_kinematics(const double *x, const double *v, const double *omega)
+{
+  const size_t o = 3 * (size_t) d->nlocal, n = 3 * (size_t) (d->nall - d->nlocal);
+  if (!n) return;
+  check(cudaMemcpy(d->x.p + o, x + o, n * sizeof(double), cudaMemcpyHostToDevice), "upload ghost x");
+  check(cudaMemcpy(d->v.p + o, v + o, n * sizeof(double), cudaMemcpyHostToDevice), "upload ghost v");
+  check(cudaMemcpy(d->w.p + o, omega + o, n * sizeof(double), cudaMemcpyHostToDevice),
+        "upload ghost omega");
+}
+
+void Engine::download_forces(double *f, double *torque, double *kt, double *kr)
+{
+  check(cudaStreamSynchronize(d->stream), "synchronise before download");
+  const size_t n3 = 3 * (size_t) d->nall;
+  d->f.download(f, n3, "download f");
+  d->t.download(torque, n3, "download torque");
+  d->kt.download(kt, n3, "download kt");
+  d->kr.download(kr, n3, "download kr");
+}
+
+void Engine::upload_forces(const double *f, const double *torque, const double *kt,
+                           const double *kr)
+{
+  const size_t n3 = 3 * (size_t) d->nall;
+  d->f.upload(f, n3, "upload f");
+  d->t.upload(torque, n3, "upload torque");
+  d->kt.upload(kt, n3, "upload kt");
+  d->kr.upload(kr, n3, "upload kr");
+}
+
+void Engine::upload_links(int nl, const int *i1, const int *i2, const int *type,
+                          const double *hist, int nh, const int *cand)
+{
+  d->nl = nl;
+  d->li1.upload(i1, nl, "upload links");
+  d->li2.upload(i2, nl, "upload links");
+  d->ltype.upload(type, nl, "upload link types");
+  d->lcand.upload(cand, nl, "upload link candidates");
+  // structure of arrays: value k of link l at k * nl + l (coalesced loads in the link kernel)
+  std::vector<double> soa((size_t) NH * (nl > 0 ? nl : 1), 0.0);
+  for (int l = 0; l < nl; l++)
+    for (int k = 0; k < nh && k < NH; k++) soa[(size_t) k * nl + l] = hist[(size_t) l * nh + k];
+  d->hist.upload(soa.data(), (size_t) NH * nl, "upload link history");
+  if (d->s.deterministic) {
+    d->lout.reserve(nl > 0 ? nl : 1, "cudaMalloc link results");
+    d->build_csr(nl, i1, i2, d->s.newton_bond != 0, d->lstart, d->lentry, "upload link lists");
+  } else {
+    std::vector<int> z(d->nall + 1, 0);
+    d->lstart.upload(z.data(), z.size(), "upload link lists");
+  }
+  d->evcap = nl / 8 + 65536;
+  d->events.reserve(d->evcap, "cudaMalloc events");
+}
+
+void Engine::download_link_history(double *hist, int nh)
+{
+  check(cudaStreamSynchronize(d->stream), "synchronise before download");
+  const int nl = d->nl;
+  std::vector<double> soa((size_t) NH * (nl > 0 ? nl : 1));
+  d->hist.download(soa.data(), (size_t) NH * nl, "download link history");
+  for (int l = 0; l < nl; l++)
+    for (int k = 0; k < nh && k < NH; k++) hist[(size_t) l * nh + k] = soa[(size_t) k * nl + l];
+}
+
+void Engine::upload_contacts(int nc, const int *a, const int *b, const int *owner_is_a,
+                             const double *fs, const int *touch, const int *linked)
+{
+  d->nc = nc;
+  d->ca.upload(a, nc, "upload contacts");
+  d->cb.upload(b, nc, "upload contacts");
+  d->cown.upload(owner_is_a, nc, "upload contacts");
+  d->cfs.upload(fs, 3 * (size_t) nc, "upload contact history");
+  d->ctouch.upload(touch, nc, "upload contact history");
+  d->clinked.upload(linked, nc, "upload contact flags");
+  if (d->s.deterministic) {
+    d->cout.reserve(nc > 0 ? nc : 1, "cudaMalloc contact results");
+    d->build_csr(nc, a, b, d->s.newton_pair != 0, d->cstart, d->centry, "upload contact lists");
+  } else {
+    std::vector<int> z(d->nall + 1, 0);
+    d->cstart.upload(z.data(), z.size(), "upload contact lists");
+  }
+}
+
+void Engine::download_contacts(double *fs, int *touch)
+{
+  check(cudaStreamSynchronize(d->stream), "synchronise before download");
+  d->cfs.download(fs, 3 * (size_t) d->nc, "download contact history");
+  d->ctouch.download(touch, d->nc, "download contact history");
+}
+
+void Engine::set_dt(double dt)
+{
+  check(cudaMemcpy(d->dt.p, &dt, sizeof(double), cudaMemcpyHostToDevice), "set dt");
+  check(cudaMemcpy(&d->st.p->dt, &dt, sizeof(double), cudaMemcpyHostToDevice), "set dt");
+}
+
+void Engine::begin_step()
+{
+  check(cudaMemsetAsync(&d->st.p->reneighbor, 0, sizeof(int), d->stream), "reset flag");
+  k_initial<<<blocks(d->nlocal), BLOCK, 0, d->stream>>>(
+      d->params(), d->nlocal, d->dt.p, d->x.p, d->v.p, d->w.p, d->f.p, d->t.p, d->radius.p,
+      d->rmass.p, d->mask.p, d->xhold.p, d->st.p);
+  check_kernel("k_initial (initial integrate)");
+}
+
+void Engine::compute_forces(double time)
+{
+  Impl &D = *d;
+  const Params P = D.params();
+  if (D.s.deterministic) {
+    k_contacts<false><<<blocks(D.nc), BLOCK, 0, D.stream>>>(
+        P, D.nc, D.nlocal, D.dt.p, D.ca.p, D.cb.p, D.cown.p, D.cfs.p, D.ctouch.p, D.clinked.p,
+        D.x.p, D.v.p, D.w.p, D.radius.p, D.rmass.p, D.type.p, D.mask.p, D.cout.p, nullptr,
+        nullptr, nullptr, nullptr, nullptr);
+    check_kernel("k_contacts (contact law)");
+    k_links<false><<<blocks(D.nl), BLOCK, 0, D.stream>>>(
+        P, D.nl, D.nlocal, D.dt.p, time, D.li1.p, D.li2.p, D.ltype.p, D.hist.p, D.lcand.p,
+        D.clinked.p, D.x.p, D.v.p, D.w.p, D.radius.p, D.type.p, D.lout.p, D.events.p, D.evcap,
+        D.st.p, nullptr, nullptr, nullptr, nullptr, nullptr);
+    check_kernel("k_links (link laws)");
+    k_gather<<<blocks(D.nall), BLOCK, 0, D.stream>>>(P, D.nall, D.nlocal, D.cstart.p, D.centry.p,
+                                                    D.cout.p, D.cown.p, D.lstart.p, D.lentry.p,
+                                                    D.lout.p, D.f.p, D.t.p, D.kt.p, D.kr.p,
+                                                    D.acc.p);
+    check_kernel("k_gather (per-DE sums)");
+    return;
+  }
+  const size_t n3 = 3 * (size_t) D.nall * sizeof(double);
+  for (double *p : {D.f.p, D.t.p, D.kt.p, D.kr.p})
+    check(cudaMemsetAsync(p, 0, n3, D.stream), "clear forces");
+  k_contacts<true><<<blocks(D.nc), BLOCK, 0, D.stream>>>(
+      P, D.nc, D.nlocal, D.dt.p, D.ca.p, D.cb.p, D.cown.p, D.cfs.p, D.ctouch.p, D.clinked.p,
+      D.x.p, D.v.p, D.w.p, D.radius.p, D.rmass.p, D.type.p, D.mask.p, nullptr, D.f.p, D.t.p,
+      D.kt.p, D.kr.p, D.acc.p);
+  check_kernel("k_contacts (contact law, atomics)");
+  k_links<true><<<blocks(D.nl), BLOCK, 0, D.stream>>>(
+      P, D.nl, D.nlocal, D.dt.p, time, D.li1.p, D.li2.p, D.ltype.p, D.hist.p, D.lcand.p,
+      D.clinked.p, D.x.p, D.v.p, D.w.p, D.radius.p, D.type.p, nullptr, D.events.p, D.evcap,
+      D.st.p, D.f.p, D.t.p, D.kt.p, D.kr.p, D.acc.p);
+  check_kernel("k_links (link laws, atomics)");
+}
+
+void Engine::finish_step()
+{
+  Impl &D = *d;
+  const int nb = blocks(D.nlocal);
+  k_finish<<<nb, BLOCK, 0, D.stream>>>(D.params(), D.nlocal, D.dt.p, D.v.p, D.w.p, D.f.p, D.t.p,
+                                       D.w.p, D.radius.p, D.rmass.p, D.mask.p, D.kt.p, D.kr.p,
+                                       D.dsign.p, D.acc.p, D.blockmin.p);
+  check_kernel("k_finish (fix forces, final integrate)");
+  if (D.s.dt_fix) {
+    k_new_dt<<<1, BLOCK, 0, D.stream>>>(D.params(), nb, D.blockmin.p, D.dt.p, D.st.p);
+    check_kernel("k_new_dt (adaptive time step)");
+  }
+}
+
+StepStatus Engine::status()
+{
+  Impl &D = *d;
+  check(cudaMemcpyAsync(&D.st.p->dt, D.dt.p, sizeof(double), cudaMemcpyDeviceToDevice, D.stream),
+        "status dt");
+  check(cudaMemcpyAsync(D.h_st, D.st.p, sizeof(DevStatus), cudaMemcpyDeviceToHost, D.stream),
+        "status");
+  check(cudaStreamSynchronize(D.stream), "step (asynchronous kernel failure)");
+  StepStatus s;
+  s.dt = D.h_st->dt;
+  s.tc = D.h_st->tc;
+  s.tc_index = D.h_st->tc_index;
+  s.reneighbor = D.h_st->reneighbor;
+  s.error = D.h_st->error;
+  s.error_index = D.h_st->error_index;
+  s.nevents = D.h_st->nevents;
+  if (s.nevents > D.evcap)
+    throw std::runtime_error("more than " + std::to_string(D.evcap) +
+                             " link events between two synchronisations (event buffer)");
+  return s;
+}
+
+void Engine::download_events(std::vector<Event> &ev)
+{
+  Impl &D = *d;
+  check(cudaStreamSynchronize(D.stream), "synchronise before events");
+  int n = 0;
+  check(cudaMemcpy(&n, &D.st.p->nevents, sizeof(int), cudaMemcpyDeviceToHost), "event count");
+  if (n > D.evcap) n = D.evcap;
+  ev.resize(n);
+  D.events.download(ev.data(), n, "download events");
+  check(cudaMemset(&D.st.p->nevents, 0, sizeof(int)), "clear events");
+}
+
+}    // namespace gpu_dem

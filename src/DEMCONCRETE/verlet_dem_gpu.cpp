@@ -1,0 +1,697 @@
+/* ----------------------------------------------------------------------
+   DEMCONCRETE package for LAMMPS: discrete element model of concrete.
+   run style verlet/gpu: the DEM step on the device (see verlet_dem_gpu.h).
+------------------------------------------------------------------------- */
+
+#include "verlet_dem_gpu.h"
+
+#include "atom.h"
+#include "bond_dem_link.h"
+#include "comm.h"
+#include "dem_common.h"
+#include "domain.h"
+#include "error.h"
+#include "fix.h"
+#include "fix_dem_damping.h"
+#include "fix_dem_timestep.h"
+#include "fix_gravity.h"
+#include "fix_neigh_history.h"
+#include "fix_nve_sphere.h"
+#include "fix_setforce.h"
+#include "force.h"
+#include "group.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "output.h"
+#include "pair.h"
+#include "pair_dem_contact.h"
+#include "timer.h"
+#include "update.h"
+
+#include "gpu_dem/device.h"
+#include "gpu_dem/engine.h"
+
+#include <algorithm>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <unordered_map>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+// Read-only access to protected settings of LAMMPS classes that decide whether the device can
+// run them: a pointer to a base member taken inside a derived class is a plain member pointer.
+struct NeighborPeek : Neighbor {
+  static constexpr int Neighbor::*p_must_check() { return &NeighborPeek::must_check; }
+  static constexpr int Neighbor::*p_restart_check() { return &NeighborPeek::restart_check; }
+  static constexpr std::vector<Fix *> Neighbor::*fixes() { return &NeighborPeek::fixchecklist; }
+};
+struct NVESpherePeek : FixNVESphere {
+  static constexpr double FixNVESphere::*p_inertia() { return &NVESpherePeek::inertia; }
+  static constexpr int FixNVESphere::*p_extra() { return &NVESpherePeek::extra; }
+};
+struct GravityPeek : FixGravity {
+  static constexpr int FixGravity::*p_varflag() { return &GravityPeek::varflag; }
+  static constexpr int FixGravity::*p_disable() { return &GravityPeek::disable; }
+  static constexpr double FixGravity::*acc(int d)
+  {
+    return d == 0 ? &GravityPeek::xacc : d == 1 ? &GravityPeek::yacc : &GravityPeek::zacc;
+  }
+};
+struct SetForcePeek : FixSetForce {
+  static constexpr int FixSetForce::*p_varflag() { return &SetForcePeek::varflag; }
+  static constexpr char *FixSetForce::*p_idregion() { return &SetForcePeek::idregion; }
+  static constexpr int FixSetForce::*style(int d)
+  {
+    return d == 0 ? &SetForcePeek::xstyle : d == 1 ? &SetForcePeek::ystyle : &SetForcePeek::zstyle;
+  }
+  static constexpr double FixSetForce::*value(int d)
+  {
+    return d == 0 ? &SetForcePeek::xvalue : d == 1 ? &SetForcePeek::yvalue : &SetForcePeek::zvalue;
+  }
+};
+// fix setforce's private style codes (fix_setforce.cpp): NONE 0, CONSTANT 1
+constexpr int SETFORCE_NONE = 0, SETFORCE_CONSTANT = 1;
+
+// the style name without an accelerator suffix (nve/sphere/gpu -> nve/sphere)
+std::string base_style(const char *style)
+{
+  std::string s(style);
+  if (s.size() > 4 && s.compare(s.size() - 4, 4, "/gpu") == 0) s.resize(s.size() - 4);
+  return s;
+}
+
+uint64_t pair_key(tagint a, tagint b)
+{
+  if (b < a) std::swap(a, b);
+  return ((uint64_t) a << 32) ^ (uint64_t) b;
+}
+}    // namespace
+
+VerletDEMGPU::VerletDEMGPU(LAMMPS *lmp, int narg, char **arg) :
+    Verlet(lmp, narg, arg), engine(nullptr), device(-1), deterministic(1), links(nullptr),
+    contacts(nullptr), fix_dt(nullptr), fix_special(nullptr), acc_index(-1), sign_index(-1),
+    ghosts(false)
+{
+}
+
+VerletDEMGPU::~VerletDEMGPU()
+{
+#ifdef DEMC_HAVE_CUDA
+  delete engine;
+#endif
+}
+
+/* ----------------------------------------------------------------------
+   which styles the device runs; anything else is an error naming it
+------------------------------------------------------------------------- */
+
+void VerletDEMGPU::init()
+{
+  Verlet::init();
+#ifndef DEMC_HAVE_CUDA
+  error->all(FLERR,
+             "Run style verlet/gpu (the gpu suffix): DEMCONCRETE was built without CUDA "
+             "(DEM_ENABLE_CUDA=off or no nvcc); rebuild with CUDA or run without -sf gpu");
+#else
+  if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag || !atom->rmass_flag)
+    error->all(FLERR, "Run style verlet/gpu requires atom style bpm/sphere");
+  if (domain->dimension != 3) error->all(FLERR, "Run style verlet/gpu is three-dimensional only");
+  if (domain->triclinic) error->all(FLERR, "Run style verlet/gpu does not support triclinic boxes");
+  if (force->kspace || force->angle || force->dihedral || force->improper)
+    error->all(FLERR, "Run style verlet/gpu runs pair dem/contact and DEMCONCRETE link styles only");
+  if (atom->nmax > 0 && atom->nlocal + atom->nghost > (1 << 30))
+    error->all(FLERR, "Run style verlet/gpu: too many DEs on one rank");
+
+  contacts = nullptr;
+  if (force->pair) {
+    contacts = dynamic_cast<PairDEMContact *>(force->pair);
+    if (!contacts)
+      error->all(FLERR, "Run style verlet/gpu cannot run pair style {} on the device; use pair "
+                 "dem/contact or run without -sf gpu", force->pair_style);
+  }
+  links = nullptr;
+  if (force->bond) {
+    links = dynamic_cast<BondDEMLink *>(force->bond);
+    if (!links)
+      error->all(FLERR, "Run style verlet/gpu cannot run bond style {} on the device; use a "
+                 "DEMCONCRETE link style (dem/concrete, dem/steel, dem/interface, dem/link)",
+                 force->bond_style);
+    if (force->newton_bond)
+      error->all(FLERR, "Run style verlet/gpu requires newton bond off (as create_links)");
+  }
+  if (domain->box_change && (domain->xperiodic || domain->yperiodic || domain->zperiodic))
+    error->all(FLERR, "Run style verlet/gpu does not support a changing periodic box");
+
+  // the device: package gpu settings (our fix GPU, or LAMMPS's own GPU package fix)
+  Fix *pkg = modify->get_fix_by_id("package_gpu");
+  int ngpu = 0;
+  deterministic = 1;
+  if (pkg) {
+    double *ng = (double *) pkg->extract("dem/ngpu", ngpu);
+    int dim;
+    double *det = (double *) pkg->extract("dem/deterministic", dim);
+    ngpu = ng ? (int) *ng : 0;
+    if (det) deterministic = (int) *det;
+  }
+  std::string why;
+  int visible = gpu_dem::device_count(&why);
+  if (visible == 0)
+    error->one(FLERR, "Run style verlet/gpu: no CUDA device on rank {}: {}", comm->me, why);
+  if (ngpu <= 0 || ngpu > visible) ngpu = visible;
+  // ranks on the same node (by processor name) share its devices round-robin
+  char name[MPI_MAX_PROCESSOR_NAME];
+  int len = 0;
+  MPI_Get_processor_name(name, &len);
+  const int color = (int) (std::hash<std::string>()(std::string(name, len)) & 0x7fffffff);
+  MPI_Comm node;
+  MPI_Comm_split(world, color, comm->me, &node);
+  int local_rank;
+  MPI_Comm_rank(node, &local_rank);
+  MPI_Comm_free(&node);
+  const int want = local_rank % ngpu;
+  if (!engine || device != want) {
+    delete engine;
+    engine = nullptr;
+    try {
+      engine = new gpu_dem::Engine(want);
+    } catch (std::exception &e) {
+      error->one(FLERR, "Run style verlet/gpu: cannot use CUDA device {}: {}", want, e.what());
+    }
+    device = want;
+    if (comm->me == 0)
+      utils::logmesg(lmp, "DEMCONCRETE: time steps on the GPU ({} device{} per node, rank 0 on "
+                     "device {}: {}), {} accumulation\n", ngpu, ngpu > 1 ? "s" : "", device,
+                     engine->device_name(), deterministic ? "deterministic" : "atomic");
+  }
+  classify_fixes();
+#endif
+}
+
+void VerletDEMGPU::classify_fixes()
+{
+  fix_dt = nullptr;
+  fix_special = nullptr;
+  diag_fixes.clear();
+  host_fixes.clear();
+  const int per_step = INITIAL_INTEGRATE | POST_INTEGRATE | PRE_FORCE | PRE_REVERSE | POST_FORCE |
+      FINAL_INTEGRATE | END_OF_STEP;
+  for (auto &fix : modify->get_fix_list()) {
+    const std::string style = base_style(fix->style);
+    const int mask = modify->fmask[modify->find_fix(fix->id)];
+    if (style == "nve/sphere" || style == "gravity" || style == "setforce" ||
+        style == "freeze" || style == "dem/damping") {
+      if (style == "gravity" || style == "setforce" || style == "freeze") diag_fixes.push_back(fix);
+      continue;    // checked and turned into device operations in configure_engine()
+    }
+    if (style == "dem/timestep") {
+      fix_dt = dynamic_cast<FixDEMTimestep *>(fix);
+      continue;
+    }
+    if (style == "UPDATE_SPECIAL_BONDS") {
+      fix_special = fix;    // its pre_force runs on the host at each synchronisation
+      continue;
+    }
+    if (style == "STORE/LOCAL") {
+      // publishes its records every N steps; N is known for the links' breaks/local record,
+      // any other one is published every step
+      int period = 1;
+      if (links && links->breaks_fix_id() && strcmp(links->breaks_fix_id(), fix->id) == 0)
+        period = links->breaks_period();
+      host_fixes.push_back({fix, period, 1});
+      continue;
+    }
+    if (!(mask & per_step)) continue;    // re-neighbouring and passive fixes run on the host
+    if ((mask & per_step) == END_OF_STEP && fix->nevery > 0) {
+      host_fixes.push_back({fix, fix->nevery, 0});
+      continue;
+    }
+    error->all(FLERR,
+               "Run style verlet/gpu cannot run fix {} (style {}) on the device; remove it or run "
+               "without -sf gpu",
+               fix->id, fix->style);
+  }
+}
+
+#ifdef DEMC_HAVE_CUDA
+
+/* ----------------------------------------------------------------------
+   settings, fix operations (in the fixes' order) and coefficients for the device
+------------------------------------------------------------------------- */
+
+void VerletDEMGPU::configure_engine()
+{
+  gpu_dem::Settings s{};
+  s.ntypes = atom->ntypes;
+  s.ftm2v = force->ftm2v;
+  s.inertia = 0.4;
+  s.newton_pair = force->newton_pair;
+  s.newton_bond = force->newton_bond;
+  s.freeze_bit = contacts ? contacts->freeze_bit() : 0;
+  s.trigger_sq = 0.25 * neighbor->skin * neighbor->skin;
+  s.dt_fix = fix_dt ? 1 : 0;
+  s.dt_groupbit = fix_dt ? fix_dt->groupbit : 0;
+  if (fix_dt) fix_dt->settings(s.safety, s.growth, s.dtmax, s.dtmin);
+  s.deterministic = deterministic;
+
+  std::vector<gpu_dem::Op> ops;
+  int nve = 0;
+  for (auto &fix : modify->get_fix_list()) {
+    const std::string style = base_style(fix->style);
+    gpu_dem::Op op{};
+    op.groupbit = fix->groupbit;
+    if (style == "nve/sphere") {
+      auto f = dynamic_cast<FixNVESphere *>(fix);
+      if (!f || f->*NVESpherePeek::p_extra() != 0)
+        error->all(FLERR, "Run style verlet/gpu: fix {} (nve/sphere) with keyword update or disc is not supported on the device", fix->id);
+      s.inertia = f->*NVESpherePeek::p_inertia();
+      op.kind = gpu_dem::Op::NVE_SPHERE;
+      nve++;
+    } else if (style == "gravity") {
+      auto f = dynamic_cast<FixGravity *>(fix);
+      if (!f || f->*GravityPeek::p_varflag() != FixGravity::CONSTANT)
+        error->all(FLERR, "Run style verlet/gpu: fix {} (gravity) with variables is not supported on the device", fix->id);
+      if (f->*GravityPeek::p_disable()) continue;
+      op.kind = gpu_dem::Op::GRAVITY;
+      for (int d = 0; d < 3; d++) op.v[d] = f->*GravityPeek::acc(d);
+    } else if (style == "setforce") {
+      auto f = dynamic_cast<FixSetForce *>(fix);
+      if (!f || f->*SetForcePeek::p_varflag() != SETFORCE_CONSTANT || f->*SetForcePeek::p_idregion())
+        error->all(FLERR, "Run style verlet/gpu: fix {} (setforce) with variables or a region is not supported on the device", fix->id);
+      op.kind = gpu_dem::Op::SETFORCE;
+      for (int d = 0; d < 3; d++) {
+        op.set[d] = f->*SetForcePeek::style(d) != SETFORCE_NONE;
+        op.v[d] = f->*SetForcePeek::value(d);
+      }
+    } else if (style == "freeze") {
+      op.kind = gpu_dem::Op::FREEZE;
+    } else if (style == "dem/damping") {
+      op.kind = gpu_dem::Op::DAMPING;
+      op.lambda = dynamic_cast<FixDEMDamping *>(fix)->damping_lambda();
+    } else {
+      continue;
+    }
+    ops.push_back(op);
+  }
+  if (nve > 1 && comm->me == 0)
+    error->warning(FLERR, "Run style verlet/gpu: {} fixes nve/sphere; DEs in several of their groups are integrated several times, as on the CPU", nve);
+
+  std::vector<demc::AnyLinkParams> lp(atom->nbondtypes + 1, demc::AnyLinkParams{});
+  if (links)
+    for (int t = 1; t <= atom->nbondtypes; t++) links->device_params(t, lp[t]);
+  std::vector<demc::ContactParams> cp((atom->ntypes + 1) * (atom->ntypes + 1), demc::ContactParams{});
+  if (contacts) cp = contacts->contact_table();
+  try {
+    engine->configure(s, ops, lp, cp);
+  } catch (std::exception &e) {
+    error->one(FLERR, "Run style verlet/gpu: {}", e.what());
+  }
+  acc_index = DEMC::atom_acc_index(lmp);
+  int flag, cols;
+  sign_index = atom->find_custom("demc_dsign", flag, cols);
+}
+
+/* ----------------------------------------------------------------------
+   the host state onto the device: DEs, links (bond list order), contact candidates
+   (neighbour list order, the order the CPU pair loop visits them)
+------------------------------------------------------------------------- */
+
+void VerletDEMGPU::upload_all()
+{
+  const int nlocal = atom->nlocal, nall = atom->nlocal + atom->nghost;
+  tagint *tag = atom->tag;
+  ghosts = comm->nprocs > 1 || atom->nghost > 0;
+
+  if (sign_index < 0) zero_sign.assign(nlocal > 0 ? nlocal : 1, 0);
+  int *dsign = sign_index >= 0 ? atom->ivector[sign_index] : zero_sign.data();
+  double **acc = DEMC::atom_acc(lmp, acc_index);
+
+  // contact candidates
+  c_i.clear();
+  c_jj.clear();
+  c_owner_is_a.clear();
+  c_fs.clear();
+  c_touch.clear();
+  std::vector<int> ca, cb, linked;
+  std::unordered_map<uint64_t, int> linked_pairs;
+  if (contacts) {
+    NeighList *list = contacts->list;
+    FixNeighHistory *fh = contacts->history_fix();
+    double *special_lj = force->special_lj;
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      const int *jlist = list->firstneigh[i];
+      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        int j = jlist[jj];
+        const int lk = special_lj[(j >> SBBITS) & 3] == 0.0;
+        j &= NEIGHMASK;
+        const bool swap = tag[j] < tag[i];
+        const double sg = swap ? -1.0 : 1.0;
+        const double *h = &fh->firstvalue[i][3 * jj];
+        if (lk) linked_pairs[pair_key(tag[i], tag[j])] = (int) ca.size();
+        ca.push_back(swap ? j : i);
+        cb.push_back(swap ? i : j);
+        c_owner_is_a.push_back(swap ? 0 : 1);
+        for (int k = 0; k < 3; k++) c_fs.push_back(sg * h[k]);
+        c_touch.push_back(fh->firstflag[i][jj]);
+        linked.push_back(lk);
+        c_i.push_back(i);
+        c_jj.push_back(jj);
+      }
+    }
+  }
+
+  // links
+  const int nb = links ? neighbor->nbondlist : 0;
+  const int nh = links ? links->history_size() : 0;
+  l_i1.assign(nb, 0);
+  l_i2.assign(nb, 0);
+  std::vector<int> ltype(nb), lcand(nb, -1);
+  double **bondstore = links ? links->history_rows() : nullptr;
+  for (int n = 0; n < nb; n++) {
+    int i1 = neighbor->bondlist[n][0], i2 = neighbor->bondlist[n][1];
+    if (tag[i2] < tag[i1]) std::swap(i1, i2);
+    l_i1[n] = i1;
+    l_i2[n] = i2;
+    ltype[n] = neighbor->bondlist[n][2];
+    if (ltype[n] > 0) {
+      demc::AnyLinkParams p;
+      if (!links->device_params(ltype[n], p))
+        error->one(FLERR, "Run style verlet/gpu: link type {} has no coefficients", ltype[n]);
+      auto it = linked_pairs.find(pair_key(tag[i1], tag[i2]));
+      if (it != linked_pairs.end()) lcand[n] = it->second;
+    }
+  }
+
+  try {
+    engine->upload_atoms(nlocal, nall, atom->x[0], atom->v[0], atom->omega[0], atom->f[0],
+                         atom->torque[0], atom->radius, atom->rmass, atom->type, atom->mask,
+                         nlocal ? acc[0] : nullptr, dsign);
+    engine->upload_contacts((int) ca.size(), ca.data(), cb.data(), c_owner_is_a.data(),
+                            c_fs.data(), c_touch.data(), linked.data());
+    engine->upload_links(nb, l_i1.data(), l_i2.data(), ltype.data(),
+                         nb ? bondstore[0] : nullptr, nh, lcand.data());
+  } catch (std::exception &e) {
+    error->one(FLERR, "Run style verlet/gpu: {} (device memory in use {:.1f} MB for {} DEs)",
+               e.what(), engine->memory_bytes() / 1.0e6, nall);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the device state back into LAMMPS: DEs, link and contact histories, link events
+------------------------------------------------------------------------- */
+
+void VerletDEMGPU::sync_host()
+{
+  const int nlocal = atom->nlocal;
+  int *dsign = sign_index >= 0 ? atom->ivector[sign_index] : zero_sign.data();
+  double **acc = DEMC::atom_acc(lmp, acc_index);
+  std::vector<gpu_dem::Event> ev;
+  try {
+    engine->download_atoms(atom->x[0], atom->v[0], atom->omega[0], atom->f[0], atom->torque[0],
+                           nlocal ? acc[0] : nullptr, dsign);
+    if (links && neighbor->nbondlist)
+      engine->download_link_history(links->history_rows()[0], links->history_size());
+    if (contacts) engine->download_contacts(c_fs.data(), c_touch.data());
+    engine->download_events(ev);
+  } catch (std::exception &e) {
+    error->one(FLERR, "Run style verlet/gpu: {}", e.what());
+  }
+  if (contacts) {
+    FixNeighHistory *fh = contacts->history_fix();
+    for (std::size_t c = 0; c < c_i.size(); c++) {
+      const double sg = c_owner_is_a[c] ? 1.0 : -1.0;
+      double *h = &fh->firstvalue[c_i[c]][3 * c_jj[c]];
+      for (int k = 0; k < 3; k++) h[k] = sg * c_fs[3 * c + k];
+      fh->firstflag[c_i[c]][c_jj[c]] = c_touch[c];
+    }
+  }
+  // events in the order the CPU finds them: by step, then by bond-list entry
+  std::stable_sort(ev.begin(), ev.end(), [](const gpu_dem::Event &a, const gpu_dem::Event &b) {
+    return a.time < b.time || (a.time == b.time && a.link < b.link);
+  });
+  for (auto &e : ev)
+    links->device_event(e.link, l_i1[e.link], l_i2[e.link], e.event, e.time, e.pos, e.removed);
+  // the neighbour lists forget the links just deleted (as its pre_force does on the CPU)
+  if (fix_special && !ev.empty()) fix_special->pre_force(0);
+}
+
+// what LAMMPS's computes and outputs read besides the state: link and contact counts and
+// energies, virial, fix energies; forces are the device's
+void VerletDEMGPU::diagnostic_pass()
+{
+  update->setupflag = 1;    // the styles rebuild forces without advancing any history
+  force_clear();
+  if (force->pair) force->pair->compute(eflag, vflag);
+  if (atom->molecular && force->bond) force->bond->compute(eflag, vflag);
+  update->setupflag = 0;
+  for (auto &fix : diag_fixes) fix->post_force(vflag);
+  try {
+    std::vector<double> kt(3 * (atom->nlocal + atom->nghost)), kr(kt.size());
+    engine->download_forces(atom->f[0], atom->torque[0], kt.data(), kr.data());
+  } catch (std::exception &e) {
+    error->one(FLERR, "Run style verlet/gpu: {}", e.what());
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void VerletDEMGPU::setup(int flag)
+{
+  Verlet::setup(flag);
+  configure_engine();
+  upload_all();
+  if (comm->me == 0)
+    utils::logmesg(lmp, "DEMCONCRETE: device memory {:.1f} MB on rank 0 ({:.0f} bytes per DE, {} links, {} contact candidates)\n",
+                   engine->memory_bytes() / 1.0e6, engine->memory_bytes() / std::max(1.0, (double) atom->nlocal),
+                   neighbor->nbondlist, c_i.size());
+  try {
+    engine->set_dt(update->dt);
+  } catch (std::exception &e) {
+    error->one(FLERR, "Run style verlet/gpu: {}", e.what());
+  }
+}
+
+void VerletDEMGPU::setup_minimal(int flag)
+{
+  Verlet::setup_minimal(flag);
+  configure_engine();
+  upload_all();
+  engine->set_dt(update->dt);
+}
+
+// the step size the device chose for the next step: the bookkeeping of fix dem/timestep
+void VerletDEMGPU::apply_dt(double dt)
+{
+  if (dt == update->dt) return;
+  update->update_time();
+  update->dt = dt;
+  update->dt_default = 0;
+  if (force->pair) force->pair->reset_dt();
+  for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
+  output->reset_dt();
+}
+
+// Neighbor::decide() with the distance check done on the device
+bool VerletDEMGPU::decide_reneighbor(int device_flag)
+{
+  if (neighbor->*NeighborPeek::p_must_check()) {
+    const bigint n = update->ntimestep;
+    if (neighbor->*NeighborPeek::p_restart_check() && n == output->next_restart) return true;
+    for (auto &ifix : neighbor->*NeighborPeek::fixes())
+      if (n == ifix->next_reneighbor) return true;
+  }
+  neighbor->ago++;
+  if (neighbor->ago >= neighbor->delay && neighbor->ago % neighbor->every == 0) {
+    if (neighbor->build_once) return false;
+    if (neighbor->dist_check == 0) return true;
+    int all;
+    MPI_Allreduce(&device_flag, &all, 1, MPI_INT, MPI_MAX, world);
+    return all != 0;
+  }
+  return false;
+}
+
+// the re-neighbouring of Verlet::run, on the host
+void VerletDEMGPU::reneighbor()
+{
+  const int sortflag = atom->sortfreq > 0;
+  sync_host();
+  if (modify->n_pre_exchange) modify->pre_exchange();
+  domain->pbc();
+  if (domain->box_change) {
+    domain->reset_box();
+    comm->setup();
+    if (neighbor->style) neighbor->setup_bins();
+  }
+  comm->exchange();
+  if (sortflag && update->ntimestep >= atom->nextsort) atom->sort();
+  comm->borders();
+  if (modify->n_pre_neighbor) modify->pre_neighbor();
+  neighbor->build(1);
+  if (modify->n_post_neighbor) modify->post_neighbor();
+  upload_all();
+}
+
+void VerletDEMGPU::exchange_ghost_kinematics()
+{
+  engine->download_owned_kinematics(atom->x[0], atom->v[0], atom->omega[0]);
+  comm->forward_comm();
+  engine->upload_ghost_kinematics(atom->x[0], atom->v[0], atom->omega[0]);
+}
+
+// ghost contributions (newton on) to their owners, forces and stiffness sums
+void VerletDEMGPU::reverse_ghost_forces()
+{
+  if (!force->newton) return;
+  const int nall = atom->nlocal + atom->nghost;
+  double **kt = fix_dt ? fix_dt->stiffness(0) : nullptr, **kr = fix_dt ? fix_dt->stiffness(1) : nullptr;
+  std::vector<double> kts, krs;
+  if (!fix_dt) {
+    kts.assign(3 * nall, 0.0);
+    krs.assign(3 * nall, 0.0);
+  } else if (fix_dt->stiffness(0) == nullptr || atom->nmax <= 0) {
+    error->one(FLERR, "Run style verlet/gpu: fix dem/timestep arrays are missing");
+  }
+  double *ktp = fix_dt ? kt[0] : kts.data(), *krp = fix_dt ? kr[0] : krs.data();
+  engine->download_forces(atom->f[0], atom->torque[0], ktp, krp);
+  comm->reverse_comm();
+  if (fix_dt) comm->reverse_comm(fix_dt);
+  engine->upload_forces(atom->f[0], atom->torque[0], ktp, krp);
+}
+
+// steps whose end the host must see: output, host fixes due, the last step of the run
+bool VerletDEMGPU::sync_step(bigint n)
+{
+  if (n == output->next || n == update->laststep) return true;
+  for (auto &h : host_fixes)
+    if (n % h.period == 0) return true;
+  return false;
+}
+
+void VerletDEMGPU::run(int n)
+{
+  bool started = false;    // the first half of the coming step is already on the device
+  for (int i = 0; i < n; i++) {
+    if (timer->check_timeout(i)) {
+      update->nsteps = i;
+      break;
+    }
+    gpu_dem::StepStatus st{};
+    try {
+      timer->stamp();
+      if (!started) engine->begin_step();
+      st = engine->status();
+      timer->stamp(Timer::PAIR);
+    } catch (std::exception &e) {
+      error->one(FLERR, "Run style verlet/gpu: {}", e.what());
+    }
+    if (st.error == 1)
+      error->one(FLERR, "Fix dem/timestep: DE {} has a negative or NaN stiffness sum; check the "
+                 "link and contact coefficients", atom->tag[st.error_index]);
+    if (st.error == 2)
+      error->all(FLERR, "Fix dem/timestep: the stable time step fell below min (set by DE {})",
+                 atom->tag[st.error_index]);
+    apply_dt(st.dt);
+
+    const bigint ntimestep = ++update->ntimestep;
+    ev_set(ntimestep);
+
+    try {
+      if (decide_reneighbor(st.reneighbor)) {
+        timer->stamp();
+        reneighbor();
+        timer->stamp(Timer::NEIGH);
+      } else if (ghosts) {
+        timer->stamp();
+        exchange_ghost_kinematics();
+        timer->stamp(Timer::COMM);
+      }
+      const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+      timer->stamp();
+      engine->compute_forces(time);
+      if (ghosts) reverse_ghost_forces();
+      engine->finish_step();
+      const bool sync = sync_step(ntimestep);
+      if (!sync && i + 1 < n) {
+        engine->begin_step();
+        started = true;
+        timer->stamp(Timer::PAIR);
+        continue;
+      }
+      started = false;
+      st = engine->status();
+      timer->stamp(Timer::PAIR);
+    } catch (std::exception &e) {
+      error->one(FLERR, "Run style verlet/gpu: {}", e.what());
+    }
+    if (st.error == 1)
+      error->one(FLERR, "Fix dem/timestep: DE {} has a negative or NaN stiffness sum; check the "
+                 "link and contact coefficients", atom->tag[st.error_index]);
+    if (st.error == 2)
+      error->all(FLERR, "Fix dem/timestep: the stable time step fell below min (set by DE {})",
+                 atom->tag[st.error_index]);
+
+    // a synchronised step: the host sees the end of the step as on the CPU
+    timer->stamp();
+    sync_host();
+    diagnostic_pass();
+    if (fix_dt) {
+      double tc = st.tc, all;
+      tagint who = st.tc_index >= 0 ? atom->tag[st.tc_index] : 0, whoall;
+      MPI_Allreduce(&tc, &all, 1, MPI_DOUBLE, MPI_MIN, world);
+      if (tc != all) who = 0;
+      MPI_Allreduce(&who, &whoall, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+      fix_dt->set_critical(all, whoall);
+    }
+    apply_dt(st.dt);
+    for (auto &h : host_fixes) {
+      if (ntimestep % h.period) continue;
+      if (h.store_local)
+        h.fix->post_force(vflag);
+      else
+        h.fix->end_of_step();
+    }
+    timer->stamp(Timer::MODIFY);
+    if (ntimestep == output->next) {
+      timer->stamp();
+      output->write(ntimestep);
+      timer->stamp(Timer::OUTPUT);
+    }
+  }
+}
+
+#else    // no CUDA: init() refuses the style
+
+void VerletDEMGPU::configure_engine() {}
+void VerletDEMGPU::upload_all() {}
+void VerletDEMGPU::sync_host() {}
+void VerletDEMGPU::diagnostic_pass() {}
+void VerletDEMGPU::setup(int flag) { Verlet::setup(flag); }
+void VerletDEMGPU::setup_minimal(int flag) { Verlet::setup_minimal(flag); }
+void VerletDEMGPU::apply_dt(double) {}
+bool VerletDEMGPU::decide_reneighbor(int) { return false; }
+void VerletDEMGPU::reneighbor() {}
+void VerletDEMGPU::exchange_ghost_kinematics() {}
+void VerletDEMGPU::reverse_ghost_forces() {}
+bool VerletDEMGPU::sync_step(bigint) { return true; }
+void VerletDEMGPU::run(int n) { Verlet::run(n); }
+
+#endif
+
+void VerletDEMGPU::cleanup()
+{
+  Verlet::cleanup();
+}
+
+double VerletDEMGPU::memory_usage()
+{
+#ifdef DEMC_HAVE_CUDA
+  return engine ? (double) engine->memory_bytes() : 0.0;
+#else
+  return 0.0;
+#endif
+}

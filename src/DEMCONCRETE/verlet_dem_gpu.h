@@ -1,0 +1,78 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   DEMCONCRETE package for LAMMPS: discrete element model of concrete.
+------------------------------------------------------------------------- */
+
+#ifdef INTEGRATE_CLASS
+// clang-format off
+IntegrateStyle(verlet/gpu,VerletDEMGPU);
+// clang-format on
+#else
+
+#ifndef LMP_VERLET_DEM_GPU_H
+#define LMP_VERLET_DEM_GPU_H
+
+#include "verlet.h"
+
+#include <vector>
+
+namespace gpu_dem {
+class Engine;
+}
+
+namespace LAMMPS_NS {
+
+// The whole DEM time step on a CUDA device (lib/gpu_dem): picked by the gpu suffix (-sf gpu)
+// or by run_style verlet/gpu. The host is synchronised only to re-neighbour, for MPI ghost
+// exchange, and on the steps where output or a host fix needs the state; the physics is that
+// of the CPU styles (the same law functions, the same order of operations).
+class VerletDEMGPU : public Verlet {
+ public:
+  VerletDEMGPU(class LAMMPS *, int, char **);
+  ~VerletDEMGPU() override;
+  void init() override;
+  void setup(int flag) override;
+  void setup_minimal(int) override;
+  void run(int) override;
+  void cleanup() override;
+  double memory_usage() override;
+
+ private:
+  struct HostFix {
+    class Fix *fix;
+    int period;
+    int store_local;    // 1: call post_force (fix STORE/LOCAL), 0: end_of_step
+  };
+
+  gpu_dem::Engine *engine;    // only in builds with CUDA
+  int device;
+  int deterministic;
+  class BondDEMLink *links;
+  class PairDEMContact *contacts;
+  class FixDEMTimestep *fix_dt;
+  class Fix *fix_special;
+  std::vector<class Fix *> diag_fixes;    // gravity / setforce: re-run for their outputs
+  std::vector<HostFix> host_fixes;
+  int acc_index, sign_index;
+  bool ghosts;    // ghost DEs exist: forward/reverse communication through the host
+  // the uploaded lists, to map device results back
+  std::vector<int> l_i1, l_i2, c_i, c_jj, c_owner_is_a;
+  std::vector<double> c_fs;
+  std::vector<int> c_touch, zero_sign;
+
+  void classify_fixes();
+  void configure_engine();
+  void upload_all();
+  void sync_host();
+  void diagnostic_pass();
+  bool decide_reneighbor(int device_flag);
+  void reneighbor();
+  void apply_dt(double dt);
+  bool sync_step(bigint n);
+  void exchange_ghost_kinematics();
+  void reverse_ghost_forces();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

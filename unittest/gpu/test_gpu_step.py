@@ -1,0 +1,170 @@
+"""The device-resident step (run style verlet/gpu, -sf gpu) against the CPU path on the
+slab-impact scene (examples/slab-impact specimen, 14,200 DEs, 56,000 links):
+- elastic (impactor resting on the slab through soft contacts, links intact): forces and torques after the first
+  device step agree with the CPU's to 1e-12 of the largest force; positions after 1,000 steps
+  to 1e-9 relative (the deterministic gather sums in the CPU's order, so in practice they are
+  bit-identical);
+- impact (20 m/s, softening, breakage, new contacts): broken links by mode within 0.5 % and the
+  impactor's velocity within 0.5 %; two GPU runs are bit-identical (deterministic accumulation);
+  the atomics variant stays within the same tolerances;
+- a restart written by a GPU run continues on the CPU and vice versa exactly as a CPU-written
+  restart continues on the CPU.
+Skipped (reported SKIPPED_NO_CUDA_DEVICE) without a CUDA device."""
+import os
+import subprocess
+
+import numpy as np
+import pytest
+from lammps import lammps
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+BUILD = os.environ.get("DEMC_BUILD", os.path.join(HERE, "..", "..", "build"))
+EXAMPLES = os.environ.get("DEMC_EXAMPLES", os.path.join(HERE, "..", "..", "examples"))
+SCALE = os.environ.get("DEMC_GPU_TEST_SCALE", "1")
+IMPACT_STEPS = int(os.environ.get("DEMC_GPU_TEST_STEPS", "2000"))
+
+
+def _has_gpu():
+    # the CUDA runtime answers through the lmp binary: dem/info prints the visible devices
+    p = subprocess.run([os.path.join(BUILD, "lmp"), "-nocite", "-log", "none"], input="dem/info\n",
+                       capture_output=True, text=True, timeout=120)
+    import re
+    m = re.search(r"CUDA devices visible: (\d+)", p.stdout)
+    return bool(m) and int(m.group(1)) > 0
+
+
+if not _has_gpu():
+    pytest.skip("SKIPPED_NO_CUDA_DEVICE: no CUDA device visible", allow_module_level=True)
+
+
+@pytest.fixture(scope="module")
+def specimen():
+    case = os.path.join(EXAMPLES, "slab-impact")
+    subprocess.run(["bash", os.path.join(case, "make_specimen.sh"), os.path.join(BUILD, "dem_specimen"),
+                    SCALE], cwd=case, check=True, capture_output=True)
+    return (os.path.join(case, "cache", f"slab_{SCALE}.data"),
+            os.path.join(case, "cache", f"impactor_{SCALE}.data"))
+
+
+def scene(specimen, gpu, v0, extra=(), det=True, variables=()):
+    args = ["-log", "none", "-screen", "none", "-nocite"]
+    if gpu:
+        args += ["-sf", "gpu", "-pk", "gpu", "1", "deterministic", "yes" if det else "no"]
+    L = lammps(cmdargs=args)
+    for k, v in (("slab", specimen[0]), ("impactor", specimen[1]), ("v0", v0), ("scale", SCALE)) + tuple(variables):
+        L.command(f"variable {k} string {v}")
+    L.file(os.path.join(HERE, "in.gpu_scene"))
+    for c in extra:
+        L.command(c)
+    return L
+
+
+def per_atom(L, name):
+    return np.array(L.gather_atoms(name, 1, 3)).reshape(-1, 3)
+
+
+def state(L):
+    return {k: per_atom(L, k) for k in ("x", "v", "omega", "f", "torque")}
+
+
+def counts(L):
+    return {"intact": L.extract_compute("links", 0, 1)[0], "tension": L.extract_compute("links", 0, 1)[3],
+            "shear": L.extract_compute("links", 0, 1)[4], "contacts": L.extract_compute("links", 0, 1)[6],
+            "vz": L.extract_variable("vz"), "dt": L.extract_global("dt"), "time": L.extract_global("atime")}
+
+
+def test_elastic_forces_and_positions(specimen):
+    # the impactor pressed 6 mm into the slab's top DEs through soft contacts: contacts act,
+    # no link breaks
+    soft = (("gap", -0.006), ("Eimp", 33.6e6))
+    cpu, gpu = scene(specimen, False, 0.5, variables=soft), scene(specimen, True, 0.5, variables=soft)
+    for L in (cpu, gpu):
+        L.command("run 1")
+    a, b = state(cpu), state(gpu)
+    fmax = np.abs(a["f"]).max()
+    tmax = np.abs(a["torque"]).max()
+    df = np.abs(a["f"] - b["f"]).max() / fmax
+    dtq = np.abs(a["torque"] - b["torque"]).max() / tmax
+    print(f"step 1: force difference {df:.3g}, torque difference {dtq:.3g} (of the largest)")
+    assert df < 1e-12 and dtq < 1e-12
+    for L in (cpu, gpu):
+        L.command("run 999")
+    a, b = state(cpu), state(gpu)
+    span = np.abs(a["x"]).max()
+    dx = np.abs(a["x"] - b["x"]).max() / span
+    ident = int((a["x"] == b["x"]).all(axis=1).sum())
+    c = counts(cpu)
+    print(f"step 1000: position difference {dx:.3g} relative; {ident}/{len(a['x'])} DEs bit-identical; "
+          f"impactor velocity CPU {c['vz']:.9g} GPU {counts(gpu)['vz']:.9g} m/s (0.5 at the start); "
+          f"contacts {c['contacts']:.0f}, links broken {c['tension'] + c['shear']:.0f}")
+    assert c["contacts"] >= 1 and c["vz"] > -0.49, "the contacts did not act"
+    assert c["tension"] == 0 and c["shear"] == 0
+    assert dx < 1e-9
+    cpu.close()
+    gpu.close()
+
+
+def _impact(specimen, gpu, det=True):
+    L = scene(specimen, gpu, 20.0, det=det)
+    L.command(f"run {IMPACT_STEPS}")
+    c = counts(L)
+    x = per_atom(L, "x")
+    L.close()
+    return c, x
+
+
+def test_impact_breakage_and_determinism(specimen):
+    c_cpu, x_cpu = _impact(specimen, False)
+    c_g1, x_g1 = _impact(specimen, True)
+    c_g2, x_g2 = _impact(specimen, True)
+    c_at, x_at = _impact(specimen, True, det=False)
+    for name, c in (("cpu", c_cpu), ("gpu", c_g1), ("gpu again", c_g2), ("gpu atomics", c_at)):
+        print(f"{name:12s} tension {c['tension']:.0f} shear {c['shear']:.0f} contacts {c['contacts']:.0f} "
+              f"vz {c['vz']:.9g} time {c['time']:.9g}")
+    assert c_cpu["tension"] > 50 and c_cpu["shear"] > 5
+    for c in (c_g1, c_at):
+        for mode in ("tension", "shear"):
+            assert abs(c[mode] - c_cpu[mode]) <= 0.005 * c_cpu[mode], mode
+        assert abs(c["vz"] - c_cpu["vz"]) <= 0.005 * abs(c_cpu["vz"])
+    assert (x_g1 == x_g2).all() and c_g1 == c_g2, "two deterministic GPU runs differ"
+    print(f"GPU vs CPU: {int((x_g1 == x_cpu).all(axis=1).sum())}/{len(x_cpu)} DEs bit-identical")
+
+
+RESTARTED = ("comm_modify vel yes cutoff $(0.014*2*1.35*1.6)", "group impactor type 3",
+             "fix integ all nve/sphere", "fix grav all gravity 9.81 vector 0 0 -1",
+             "region strip block 0.05 0.95 0.05 0.95 INF INF units box side out",
+             "region bottom block INF INF INF INF INF 0.02 units box", "region edge intersect 2 strip bottom",
+             "group support region edge", "group slab subtract all impactor",
+             "group support intersect support slab", "fix hold support setforce NULL NULL 0",
+             "fix dt all dem/timestep", "compute links all dem/links", "variable vz equal vcm(impactor,z)")
+
+
+def _restarted(specimen, tmp_path, first, second):
+    A = scene(specimen, first, 20.0)
+    A.command("run 300")
+    A.command(f"write_restart {tmp_path}/r{int(first)}{int(second)}.restart")
+    A.close()
+    args = ["-log", "none", "-screen", "none", "-nocite"] + (["-sf", "gpu", "-pk", "gpu", "1"] if second else [])
+    B = lammps(cmdargs=args)
+    B.command(f"read_restart {tmp_path}/r{int(first)}{int(second)}.restart")
+    for c in RESTARTED:
+        B.command(c)
+    B.command("run 300")
+    c, x = counts(B), per_atom(B, "x")
+    B.close()
+    return c, x
+
+
+def test_restart_across_devices(specimen, tmp_path):
+    """GPU-written restarts continue on the CPU and CPU-written ones on the GPU as a CPU-written
+    restart continues on the CPU (the reference: same restart, same commands)."""
+    ref_c, ref_x = _restarted(specimen, tmp_path, False, False)
+    for first, second in ((True, False), (False, True), (True, True)):
+        c, x = _restarted(specimen, tmp_path, first, second)
+        d = np.abs(x - ref_x).max()
+        print(f"restart {'GPU' if first else 'CPU'} -> {'GPU' if second else 'CPU'}: tension {c['tension']:.0f} "
+              f"shear {c['shear']:.0f} (CPU -> CPU {ref_c['tension']:.0f} {ref_c['shear']:.0f}), "
+              f"max position difference {d:.3g} m")
+        for mode in ("tension", "shear"):
+            assert abs(c[mode] - ref_c[mode]) <= 0.005 * max(ref_c[mode], 1.0)
+        assert d < 1e-6
