@@ -1,0 +1,64 @@
+"""The GPU switch on a machine without a usable GPU path: the same input with -sf gpu stops with
+a clear LAMMPS error (no CUDA device, or a build without CUDA), never a crash or a silent CPU
+run; package gpu keywords are checked. (On a GPU host the switch runs: see unittest/gpu.)"""
+import re
+import subprocess
+
+import pytest
+
+from demtest import LMP
+
+SCRIPT = """
+units si
+atom_style bpm/sphere
+boundary m m m
+newton on off
+region b block 0 0.05 0 0.05 0 0.05
+create_box 1 b bond/types 1 extra/bond/per/atom 20 extra/special/per/atom 60
+create_atoms 1 single 0.01 0.01 0.01
+create_atoms 1 single 0.03 0.01 0.01
+set type 1 diameter 0.02
+set type 1 density 2400
+comm_modify vel yes
+special_bonds lj 0 1 1 coul 1 1 1
+pair_style dem/contact
+pair_coeff * * macro 30e9 0.2 30
+bond_style dem/concrete
+bond_coeff 1 macro 30e9 0.2 3e6 10e6 20 30 4
+create_links all all gamma 1.1 link 1 1 1
+fix integ all nve/sphere
+run 10
+"""
+
+
+def _lmp(args, script=SCRIPT):
+    return subprocess.run([LMP, "-nocite", "-log", "none"] + args, input=script, capture_output=True,
+                          text=True, timeout=120)
+
+
+def _has_device():
+    p = _lmp([], "dem/info\n")
+    m = re.search(r"CUDA devices visible: (\d+)", p.stdout)
+    return bool(m) and int(m.group(1)) > 0
+
+
+def test_cpu_run_is_fine():
+    p = _lmp([])
+    assert p.returncode == 0, p.stdout[-2000:]
+
+
+def test_gpu_switch_without_device_is_a_clear_error():
+    if _has_device():
+        pytest.skip("a CUDA device is visible: the GPU tests cover -sf gpu")
+    p = _lmp(["-sf", "gpu"])
+    out = p.stdout + p.stderr
+    assert p.returncode != 0
+    assert ("no CUDA device" in out) or ("built without CUDA" in out), out[-2000:]
+    assert "Segmentation" not in out
+
+
+def test_package_gpu_bad_keyword():
+    p = _lmp(["-sf", "gpu", "-pk", "gpu", "1", "neigh", "no"])
+    out = p.stdout + p.stderr
+    assert p.returncode != 0
+    assert ("unknown keyword neigh" in out) or ("built without CUDA" in out), out[-2000:]
