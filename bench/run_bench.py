@@ -40,13 +40,28 @@ SIZES = {
     "smoke": {"size": (0.3, 0.3, 0.1), "scale": 1.0, "steps": 20},
     "14k": {"size": (1.0, 1.0, 0.1), "scale": 0.92, "steps": 200},
     "100k": {"size": (1.0, 1.0, 0.1), "scale": 0.477, "steps": 40},
-    "1M": {"size": (1.0, 1.0, 0.1), "scale": 0.2215, "steps": 10},
+    # 1M: YADE needs 13.7 GB and single-threaded more than 10 min for the loading and 3 x 10 steps on
+    # the 2-core machine (measured, not finished): skipped unless named with --cases
+    "1M": {"size": (1.0, 1.0, 0.1), "scale": 0.2215, "steps": 5,
+           "skip": {"yade": "YADE at 1M needs 13.7 GB and > 10 min on 2 cores (measured); "
+                            "name the case with --cases to run it"}},
     "10M": {"size": (1.0, 1.0, 0.1), "scale": 0.1028, "steps": 10, "gpu_only": True},
 }
 GAMMA = 1.35          # interaction radius: links between all pairs with D <= gamma (Ri + Rj)
 VIMP = 20.0           # impact patch speed [m/s]
 RMIN, RMAX = 0.007, 0.014
 TIMERS = ("Pair", "Bond", "Neigh", "Comm", "Output", "Modify", "Other")
+YADE_BYTES_PER_DE = 13.0e3   # measured: 13.7 GB resident for 1.06M spheres with CPM links (gamma 1.35)
+
+
+def mem_available_bytes():
+    try:
+        for line in open("/proc/meminfo"):
+            if line.startswith("MemAvailable"):
+                return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    return None
 
 
 # ----------------------------------------------------------------------------- monitoring
@@ -339,6 +354,8 @@ def lammps_case(rec, a, sp, style, ranks, extra_args=(), gpu=False):
     v["linked"] = sp["linked"]
     if style == "bpm":
         v["dt"] = sp["dt"]
+    else:
+        v["bslots"] = sp["bslots"]
     cmd = ([] if ranks == 1 else a.mpiexec + ["-np", str(ranks)]) + [a.lmp, "-in", "in.slab", "-nocite",
                                                                     "-log", os.path.join(a.work, f"log.{rec['case']}.{sp['name']}")]
     cmd += list(extra_args)
@@ -391,7 +408,7 @@ def prep_links(a, sp):
     """create_links once, write the DEs and links for the bpm case; our first adaptive dt."""
     linked = sp["data"].replace(".data", f"_linked_g{GAMMA}.data")
     meta = linked + ".json"
-    if os.path.exists(meta) and os.path.exists(linked) and os.path.getmtime(linked) > os.path.getmtime(sp["data"]):
+    if os.path.exists(meta) and "bslots" in json.load(open(meta)) and os.path.exists(linked) and os.path.getmtime(linked) > os.path.getmtime(sp["data"]):
         sp.update(json.load(open(meta)))
         return
     v = lammps_vars(sp, 0, 1)
@@ -402,9 +419,11 @@ def prep_links(a, sp):
     p = subprocess.run(cmd, cwd=INPUTS, capture_output=True, text=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
     m = re.search(r"BENCH_SETUP atoms (\d+) dt (\S+)", p.stdout)
     ml = re.search(r"create_links: (\d+) links created", p.stdout)
-    if p.returncode or not m or not ml:
+    mb = re.search(r"BENCH_BONDMAX (\S+)", p.stdout)
+    if p.returncode or not m or not ml or not mb:
         raise RuntimeError(f"link preparation failed: {' '.join(cmd)}\n{p.stdout[-3000:]}\n{p.stderr[-2000:]}")
-    info = {"linked": linked, "dt": float(m.group(2)), "links": int(ml.group(1))}
+    info = {"linked": linked, "dt": float(m.group(2)), "links": int(ml.group(1)),
+            "bslots": int(round(float(mb.group(1))))}
     json.dump(info, open(meta, "w"))
     sp.update(info)
 
@@ -594,12 +613,18 @@ def main(argv=None):
                    "cores": n, "des": sp["des"], "status": "skipped", "reason": None}
             if kind == "gpu":
                 rec["cores"], rec["device"] = 1, "cuda:0"
-            if gpu_only and kind != "gpu":
+            if kind in spec.get("skip", {}) and not (a.cases and case in a.cases):
+                rec["reason"] = spec["skip"][kind]
+            elif gpu_only and kind != "gpu":
                 rec["reason"] = f"size {size} is run on the GPU only"
             elif kind == "gpu" and not gpu["available"]:
                 rec["reason"] = gpu["reason"]
             elif kind == "yade" and not yade["available"]:
                 rec["reason"] = yade["reason"]
+            elif kind == "yade" and (mem_available_bytes() or 1e30) < 1.3 * YADE_BYTES_PER_DE * sp["des"]:
+                rec["reason"] = (f"not enough memory for YADE: needs about {YADE_BYTES_PER_DE * sp['des'] / 1e9:.1f} GB "
+                                 f"(13 kB per sphere, measured), {mem_available_bytes() / 1e9:.1f} GB available "
+                                 "(run only with 1.3 times that free)")
             elif kind in ("dem", "bpm") and n > 1 and not mpi_ok:
                 rec["reason"] = "no MPI (serial build or no mpirun)"
             else:
@@ -618,6 +643,8 @@ def main(argv=None):
             if rec["status"] == "skipped":
                 print(f"[bench] {size}: {case} skipped: {rec['reason']}", flush=True)
             doc["results"].append(rec)
+            with open(os.path.join(a.out, "bench.partial.json"), "w") as f:   # survives an interrupted run
+                json.dump(doc, f, indent=1)
     doc["ratios"] = ratios(doc["results"], cores)
     machine["load_average_end"] = list(os.getloadavg())
     doc["harness_wall_s"] = round(time.time() - t_start, 1)
@@ -625,6 +652,8 @@ def main(argv=None):
         json.dump(doc, f, indent=1)
     write_markdown(os.path.join(a.out, "bench.md"), doc)
     err = write_plot(os.path.join(a.out, "bench.png"), doc)
+    if os.path.exists(os.path.join(a.out, "bench.partial.json")):
+        os.remove(os.path.join(a.out, "bench.partial.json"))
     if err:
         print(f"[bench] no plot: {err}")
     for q in doc["ratios"]:
