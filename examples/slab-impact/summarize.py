@@ -40,13 +40,12 @@ def summarize(res):
     ke0 = float(ts["ke"][0])
     balance = dc.energy_balance_series(ts)
     imax = int(np.argmax(ts["penetration"]))
-    # scabbing: slab concrete DEs of the bottom half that lost all their links and fell more
-    # than 1 cm further than the bottom face's centre ever went (fragments ejected from the
-    # bottom face); spalling: the same for the top half thrown upward (above the top face)
+    # scabbing: slab concrete DEs of the bottom half that lost all their links and are more
+    # than 1 cm below the slab's initial bottom face (fragments ejected from the bottom face);
+    # spalling: those of the top half more than 1 cm above the top face (crater ejecta)
     free = conc & (last["links"] == 0) & (last["links0"] > 0)
-    drop = z - z0
     dmax = float(np.max(ts["deflection"]))
-    scab = free & (z0 < THICKNESS / 2) & (drop < -(max(dmax, 0.0) + 0.01))
+    scab = free & (z0 < THICKNESS / 2) & (z < -0.01)
     spall = free & (z0 >= THICKNESS / 2) & (z > THICKNESS + 0.01)
     modes = dc.breaks_by_mode(breaks)
     s = {
@@ -94,7 +93,7 @@ def pictures(res, s, ts, breaks, balance, last):
     for name, axis, band, labels, ext in (
             ("bottom", "z", (-1.0, 0.025), ("x (m)", "y (m)"), face),
             ("top", "z", (0.075, 1.0), ("x (m)", "y (m)"), face),
-            ("section", "y", (0.47, 0.53), ("x (m)", "z (m)"), None)):
+            ("section", "y", (0.47, 0.53), ("x (m)", "z (m)"), (0, 1, -0.3, 0.3))):
         a, b, d = dc.damage_map(last, axis, band, select=conc)
         others = []
         if name == "section":
@@ -104,18 +103,18 @@ def pictures(res, s, ts, breaks, balance, last):
         path = os.path.join(res, f"damage_{name}.png")
         plot.damage_map(a, b, d, path=path, labels=labels, extent=ext, others=others,
                         title=f"damage, {name} {'face' if name != 'section' else '(y = 0.5 m)'}, {t_ms}",
-                        figsize=(6, 5.2) if name != "section" else (9, 3.2),
+                        figsize=(6, 5.2) if name != "section" else (9, 5),
                         size=None if name != "section" else 6)
         pics[f"damage_{name}"] = path
     for name, axis, band, labels, ext in (
             ("bottom", "z", (-1.0, 0.025), ("x (m)", "y (m)"), face),
             ("top", "z", (0.075, 1.0), ("x (m)", "y (m)"), face),
-            ("section", "y", (0.47, 0.53), ("x (m)", "z (m)"), None)):
+            ("section", "y", (0.47, 0.53), ("x (m)", "z (m)"), (0, 1, -0.3, 0.3))):
         pts = {m: dc.crack_pattern(breaks, axis, band, modes=[k]) for k, m in dc.MODES.items()}
         path = os.path.join(res, f"cracks_{name}.png")
         plot.crack_pattern(pts, path=path, labels=labels, extent=ext,
                            title=f"broken links, {name} {'face' if name != 'section' else '(y = 0.5 m)'}",
-                           figsize=(6, 5.2) if name != "section" else (9, 3.2))
+                           figsize=(6, 5.2) if name != "section" else (9, 5))
         pics[f"cracks_{name}"] = path
     path = os.path.join(res, "impactor.png")
     plot.impactor(ts, path=path)
