@@ -1,8 +1,8 @@
 // CPU/GPU equivalence of the steel and interface laws on random link states. The steel law uses
-// only +-*/ and sqrt: bit-identical results are expected. The interface law also calls pow
-// (bond-slip rising branch) and sin/cos (carrying the bar tangent), which CUDA does not round
-// correctly: a few ulp, amplified where the law subtracts close radial distances, are allowed
-// (1e-12 relative; measured 2e-13 on an H100), and the bit-identical share is reported.
+// only +-*/ and sqrt: bit-identical results are expected. The interface law's pow (bond-slip
+// rising branch) and sin/cos (carrying the bar tangent) are demc::det_pow/det_sin/det_cos, built
+// from the same IEEE operations on both sides, so it is bit-identical too (with the libm and
+// CUDA functions it differed by up to 2e-13 on 2 % of the links).
 #include "demc/interface_link.h"
 #include "demc/steel_link.h"
 #include "gpu_dem/device.h"
@@ -131,5 +131,7 @@ TEST(GpuRebarLaws, InterfaceMatchesCpu)
     identical += same;
   }
   EXPECT_LE(worst, 1e-12);
+  // pow, sin and cos are demc::det_* (the same operations on both sides): the same bits
+  EXPECT_EQ(identical, n);
   std::printf("interface links %d: bit-identical %d, worst relative difference %.3g\n", n, identical, worst);
 }

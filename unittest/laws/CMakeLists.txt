@@ -12,6 +12,7 @@ add_executable(test_laws
   test_energy_bookkeeping.cpp
   test_stiffness_dt.cpp
   test_macro_micro.cpp
+  test_det_math.cpp
   test_steel_link.cpp
   test_interface_link.cpp)
 target_include_directories(test_laws PRIVATE ${PROJECT_SOURCE_DIR}/lib/gpu_dem/include

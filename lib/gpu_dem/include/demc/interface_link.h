@@ -73,8 +73,8 @@ struct InterfaceResult {
 DEMC_HD double mc2010_bond_stress(const InterfaceParams &p, double s)
 {
   const double a = fabs(s);
-  if (a <= p.s0) return p.tau_max * pow(p.s0 / p.s1, p.alpha) * (a / p.s0);
-  if (a <= p.s1) return p.tau_max * pow(a / p.s1, p.alpha);
+  if (a <= p.s0) return p.tau_max * det_pow(p.s0 / p.s1, p.alpha) * (a / p.s0);
+  if (a <= p.s1) return p.tau_max * det_pow(a / p.s1, p.alpha);
   if (a <= p.s2) return p.tau_max;
   if (a < p.s3) return p.tau_max - (p.tau_max - p.tau_f) * (a - p.s2) / (p.s3 - p.s2);
   return p.tau_f;
@@ -193,7 +193,7 @@ DEMC_HD InterfaceResult interface_link_step(const InterfaceParams &p, const Pair
     const double wn = norm(ws);
     if (wn > 0.0) {
       const vec3 u = (1.0 / wn) * ws;
-      const double c = cos(wn * dt), sn = sin(wn * dt);
+      const double c = det_cos(wn * dt), sn = det_sin(wn * dt);
       tb = c * tb + sn * cross(u, tb) + ((1.0 - c) * dot(u, tb)) * u;
       tb = (1.0 / norm(tb)) * tb;
     }
