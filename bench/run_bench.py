@@ -569,7 +569,7 @@ def main(argv=None):
     cores = a.np or machine["cores"]
     info = dem_info(a.lmp, a.work)
     binfo = build_info(a.build, a.lmp)
-    mpi_ok = bool(shutil.which(a.mpiexec[0])) and binfo.get("BUILD_MPI", "on").lower() in ("on", "1", "true", "yes")
+    mpi_ok = bool(a.mpiexec) and bool(shutil.which(a.mpiexec[0])) and binfo.get("BUILD_MPI", "on").lower() in ("on", "1", "true", "yes")
     if a.gpu == "off":
         gpu = {"available": False, "reason": "GPU cases switched off (--gpu off)"}
     elif info.get("cuda_devices", 0) > 0:
