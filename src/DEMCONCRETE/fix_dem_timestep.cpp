@@ -183,15 +183,20 @@ void FixDEMTimestep::reset_dt(bool first)
     error->all(FLERR,
                "Fix dem/timestep: the stable time step {} s (set by DE {}) fell below min {} s",
                dt, tc_atom, dtmin);
-  if (dt == update->dt) return;
+  change_dt(lmp, dt);
+}
 
+void FixDEMTimestep::change_dt(LAMMPS *lmp, double dt)
+{
+  Update *update = lmp->update;
+  if (dt == update->dt) return;
   // same sequence as fix dt/reset, so every time-dependent part of LAMMPS sees the new step
   update->update_time();
   update->dt = dt;
   update->dt_default = 0;
-  if (force->pair) force->pair->reset_dt();
-  for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
-  output->reset_dt();
+  if (lmp->force->pair) lmp->force->pair->reset_dt();
+  for (auto &ifix : lmp->modify->get_fix_list()) ifix->reset_dt();
+  lmp->output->reset_dt();
 }
 
 double FixDEMTimestep::compute_scalar()

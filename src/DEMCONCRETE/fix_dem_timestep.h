@@ -47,6 +47,9 @@ class FixDEMTimestep : public Fix {
     mn = dtmin;
   }
   double **stiffness(int rot) { return rot ? kr : kt; }
+  // a new step size, with the bookkeeping every time-dependent part of LAMMPS needs (the
+  // sequence of fix dt/reset); nothing when dt is the current step
+  static void change_dt(class LAMMPS *lmp, double dt);
   void set_critical(double tc, tagint who)
   {
     tc_last = tc;

@@ -462,6 +462,18 @@ void VerletDEMGPU::diagnostic_pass()
 void VerletDEMGPU::setup(int flag)
 {
   Verlet::setup(flag);
+  to_device();
+}
+
+void VerletDEMGPU::setup_minimal(int flag)
+{
+  Verlet::setup_minimal(flag);
+  to_device();
+}
+
+// after a setup: the engine's settings, the state and the current step size onto the device
+void VerletDEMGPU::to_device()
+{
   configure_engine();
   upload_all();
   if (comm->me == 0)
@@ -475,24 +487,10 @@ void VerletDEMGPU::setup(int flag)
   }
 }
 
-void VerletDEMGPU::setup_minimal(int flag)
-{
-  Verlet::setup_minimal(flag);
-  configure_engine();
-  upload_all();
-  engine->set_dt(update->dt);
-}
-
 // the step size the device chose for the next step: the bookkeeping of fix dem/timestep
 void VerletDEMGPU::apply_dt(double dt)
 {
-  if (dt == update->dt) return;
-  update->update_time();
-  update->dt = dt;
-  update->dt_default = 0;
-  if (force->pair) force->pair->reset_dt();
-  for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
-  output->reset_dt();
+  FixDEMTimestep::change_dt(lmp, dt);
 }
 
 // Neighbor::decide() with the distance check done on the device
@@ -672,6 +670,7 @@ void VerletDEMGPU::sync_host() {}
 void VerletDEMGPU::diagnostic_pass() {}
 void VerletDEMGPU::setup(int flag) { Verlet::setup(flag); }
 void VerletDEMGPU::setup_minimal(int flag) { Verlet::setup_minimal(flag); }
+void VerletDEMGPU::to_device() {}
 void VerletDEMGPU::apply_dt(double) {}
 bool VerletDEMGPU::decide_reneighbor(int) { return false; }
 void VerletDEMGPU::reneighbor() {}

@@ -61,6 +61,7 @@ class VerletDEMGPU : public Verlet {
 
   void classify_fixes();
   void configure_engine();
+  void to_device();
   void upload_all();
   void sync_host();
   void diagnostic_pass();
