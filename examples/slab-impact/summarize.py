@@ -74,6 +74,8 @@ def summarize(res):
         "spalled_mass_kg": float(mass[spall].sum()),
         # perforation: the impactor's lowest point went below the slab's bottom face
         "perforation": bool(ts["penetration"].max() > THICKNESS),
+        "perforation_time_s": (float(ts["time"][np.argmax(ts["penetration"] > THICKNESS)])
+                               if ts["penetration"].max() > THICKNESS else None),
         "energy_balance_relative": float(balance[-1]),
         "energy_balance_max_relative": float(np.max(np.abs(balance))),
         "energy_terms_J": {n: float(ts[n][-1]) for n in ("e_links", "e_contacts", "w_fracture", "w_friction",
@@ -153,10 +155,11 @@ def rows(s):
         ("max bottom-centre displacement", f"{s['max_bottom_centre_displacement_m'] * 1e3:.1f} mm"),
         ("links broken in tension / shear / remnants separated", f"{b['tension']:,} / {b['shear']:,} / {b['separated']:,}"),
         ("damaged volume (concrete DEs with damage >= 0.5)",
-         f"{s['damaged_volume_m3'] * 1e3:.2f} litres ({100 * s['damaged_fraction']:.1f} % of the slab's DEs)"),
+         f"{s['damaged_volume_m3'] * 1e3:.2f} litres ({100 * s['damaged_fraction']:.1f} % of the slab's concrete DE volume)"),
         ("scabbing (fragments ejected from the bottom face)",
          f"{'yes' if s['scabbing'] else 'no'} ({s['scabbed_mass_kg']:.2f} kg); spalled from the top {s['spalled_mass_kg']:.2f} kg"),
-        ("perforation (impactor's lowest point below the bottom face)", "yes" if s["perforation"] else "no"),
+        ("perforation (impactor's lowest point below the bottom face)",
+         f"yes, at {s['perforation_time_s'] * 1e3:.2f} ms" if s["perforation"] else "no"),
         ("energy balance (relative to the impact energy): end / largest",
          f"{s['energy_balance_relative']:.2e} / {s['energy_balance_max_relative']:.2e}"),
     ]

@@ -62,7 +62,7 @@ def test_reduced_slab_impact(tmp_path):
     assert s["links_broken"]["separated"] == s["links_broken_thermo"]["separated"]
     assert 0 < s["damaged_volume_m3"] < 0.1 and 0 < s["damaged_fraction"] < 1
     assert abs(s["energy_balance_relative"]) < 1e-2 and s["energy_balance_max_relative"] < 1e-2
-    assert s["perforation"] is False and isinstance(s["scabbing"], bool)
+    assert s["perforation"] is False and s["perforation_time_s"] is None and isinstance(s["scabbing"], bool)
     assert 0.000395 < s["time_s"] < 0.00044 and s["steps"] % 50 == 0
     assert s["gravity_work_J"] > 0
 
