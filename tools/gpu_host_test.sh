@@ -14,8 +14,13 @@ pfx=/tmp/dem-dev/pfx
 { nvidia-smi -L; nvcc --version | tail -2; cmake --version | head -1; g++ --version | head -1
   command -v mpirun || echo "no mpirun on this host: serial build"; } 2>&1 | tee "$out/host.txt"
 gen=(); command -v ninja >/dev/null && gen=(-G Ninja)
+# MPI when the host has a working MPI C++ compiler wrapper (then the MPI and MPI+GPU tests run)
+mpi=off
+if command -v mpicxx >/dev/null && echo '#include <mpi.h>
+int main(){return 0;}' | mpicxx -x c++ - -o /tmp/dem-mpi-check >/dev/null 2>&1; then mpi=on; fi
+echo "MPI build: $mpi" | tee -a "$out/host.txt"
 cmake -S "$root" -B /tmp/dem-build "${gen[@]}" -DCMAKE_BUILD_TYPE=Release \
-  -DLAMMPS_SOURCE_DIR=/tmp/dem-dev/lammps-4Feb2025 -DBUILD_MPI=off \
+  -DLAMMPS_SOURCE_DIR=/tmp/dem-dev/lammps-4Feb2025 -DBUILD_MPI=$mpi \
   -DGTest_DIR=$pfx/lib/x86_64-linux-gnu/cmake/GTest -DEigen3_DIR=$pfx/share/eigen3/cmake \
   -DPython3_EXECUTABLE="$(command -v python3)" > "$out/configure.log" 2>&1 || { tail -30 "$out/configure.log"; exit 1; }
 cmake --build /tmp/dem-build -j "$(nproc)" > "$out/build.log" 2>&1 || { grep -B2 -A5 -i error "$out/build.log" | head -60; exit 1; }
