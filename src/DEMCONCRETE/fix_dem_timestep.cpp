@@ -21,7 +21,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixDEMTimestep::FixDEMTimestep(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), kt(nullptr), kr(nullptr), nmax_arrays(0), tc_last(0.0), tc_atom(0),
+    Fix(lmp, narg, arg), k6(nullptr), nmax_arrays(0), tc_last(0.0), tc_atom(0),
     started(0)
 {
   // defaults: physics.md section 8 (s = 0.8 without the sqrt(2) of the two-mass estimate,
@@ -77,8 +77,7 @@ FixDEMTimestep::FixDEMTimestep(LAMMPS *lmp, int narg, char **arg) :
 FixDEMTimestep::~FixDEMTimestep()
 {
   atom->delete_callback(id, Atom::GROW);
-  memory->destroy(kt);
-  memory->destroy(kr);
+  memory->destroy(k6);
 }
 
 int FixDEMTimestep::setmask()
@@ -101,8 +100,7 @@ void FixDEMTimestep::init()
 
 void FixDEMTimestep::grow_arrays(int nmax)
 {
-  memory->grow(kt, nmax, 3, "dem/timestep:kt");
-  memory->grow(kr, nmax, 3, "dem/timestep:kr");
+  memory->grow(k6, nmax, 6, "dem/timestep:k6");
   nmax_arrays = nmax;
 }
 
@@ -111,7 +109,7 @@ void FixDEMTimestep::clear()
   int n = atom->nlocal + atom->nghost;
   if (n > nmax_arrays) grow_arrays(atom->nmax);
   for (int i = 0; i < n; i++)
-    for (int w = 0; w < 3; w++) kt[i][w] = kr[i][w] = 0.0;
+    for (int w = 0; w < 6; w++) k6[i][w] = 0.0;
 }
 
 void FixDEMTimestep::setup_pre_force(int)
@@ -153,12 +151,12 @@ void FixDEMTimestep::reset_dt(bool first)
     if (!(mask[i] & groupbit)) continue;
     const double m = rmass[i];
     const double inertia = 0.4 * m * radius[i] * radius[i];
-    const double t = demc::critical_time_sq(m, inertia, kt[i], kr[i]);
+    const double t = demc::critical_time_sq(m, inertia, k6[i], k6[i] + 3);
     if (t < 0.0)
       error->one(FLERR,
                  "Fix dem/timestep: DE {} has a negative or NaN stiffness sum (translation {} {} "
                  "{}, rotation {} {} {}); check the link and contact coefficients",
-                 tag[i], kt[i][0], kt[i][1], kt[i][2], kr[i][0], kr[i][1], kr[i][2]);
+                 tag[i], k6[i][0], k6[i][1], k6[i][2], k6[i][3], k6[i][4], k6[i][5]);
     if (t < tc) {
       tc = t;
       who = tag[i];
@@ -216,8 +214,7 @@ int FixDEMTimestep::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++) {
-    for (int w = 0; w < 3; w++) buf[m++] = kt[i][w];
-    for (int w = 0; w < 3; w++) buf[m++] = kr[i][w];
+    for (int w = 0; w < 6; w++) buf[m++] = k6[i][w];
   }
   return m;
 }
@@ -227,8 +224,7 @@ void FixDEMTimestep::unpack_reverse_comm(int n, int *list, double *buf)
   int m = 0;
   for (int ii = 0; ii < n; ii++) {
     int j = list[ii];
-    for (int w = 0; w < 3; w++) kt[j][w] += buf[m++];
-    for (int w = 0; w < 3; w++) kr[j][w] += buf[m++];
+    for (int w = 0; w < 6; w++) k6[j][w] += buf[m++];
   }
 }
 

@@ -546,19 +546,25 @@ void VerletDEMGPU::reverse_ghost_forces()
 {
   if (!force->newton) return;
   const int nall = atom->nlocal + atom->nghost;
-  double **kt = fix_dt ? fix_dt->stiffness(0) : nullptr, **kr = fix_dt ? fix_dt->stiffness(1) : nullptr;
-  std::vector<double> kts, krs;
-  if (!fix_dt) {
-    kts.assign(3 * nall, 0.0);
-    krs.assign(3 * nall, 0.0);
-  } else if (fix_dt->stiffness(0) == nullptr || atom->nmax <= 0) {
-    error->one(FLERR, "Run style verlet/gpu: fix dem/timestep arrays are missing");
-  }
-  double *ktp = fix_dt ? kt[0] : kts.data(), *krp = fix_dt ? kr[0] : krs.data();
-  engine->download_forces(atom->f[0], atom->torque[0], ktp, krp);
+  std::vector<double> kt(3 * nall, 0.0), kr(3 * nall, 0.0);
+  engine->download_forces(atom->f[0], atom->torque[0], kt.data(), kr.data());
   comm->reverse_comm();
-  if (fix_dt) comm->reverse_comm(fix_dt);
-  engine->upload_forces(atom->f[0], atom->torque[0], ktp, krp);
+  if (fix_dt) {
+    // the fix's reverse communication works on its per-DE sums (translation, rotation)
+    double **k6 = fix_dt->stiffness();
+    for (int i = 0; i < nall; i++)
+      for (int w = 0; w < 3; w++) {
+        k6[i][w] = kt[3 * i + w];
+        k6[i][3 + w] = kr[3 * i + w];
+      }
+    comm->reverse_comm(fix_dt);
+    for (int i = 0; i < nall; i++)
+      for (int w = 0; w < 3; w++) {
+        kt[3 * i + w] = k6[i][w];
+        kr[3 * i + w] = k6[i][3 + w];
+      }
+  }
+  engine->upload_forces(atom->f[0], atom->torque[0], kt.data(), kr.data());
 }
 
 // steps whose end the host must see: output, host fixes due, the last step of the run
