@@ -409,14 +409,12 @@ void VerletDEMGPU::sync_host()
   const int nlocal = atom->nlocal;
   int *dsign = sign_index >= 0 ? atom->ivector[sign_index] : zero_sign.data();
   double **acc = DEMC::atom_acc(lmp, acc_index);
-  std::vector<gpu_dem::Event> ev;
   try {
     engine->download_atoms(atom->x[0], atom->v[0], atom->omega[0], atom->f[0], atom->torque[0],
                            nlocal ? acc[0] : nullptr, dsign);
     if (links && neighbor->nbondlist)
       engine->download_link_history(links->history_rows()[0], links->history_size());
     if (contacts) engine->download_contacts(c_fs.data(), c_touch.data());
-    engine->download_events(ev);
   } catch (std::exception &e) {
     error->one(FLERR, "Run style verlet/gpu: {}", e.what());
   }
@@ -428,6 +426,19 @@ void VerletDEMGPU::sync_host()
       for (int k = 0; k < 3; k++) h[k] = sg * c_fs[3 * c + k];
       fh->firstflag[c_i[c]][c_jj[c]] = c_touch[c];
     }
+  }
+  process_events();
+}
+
+// the link events found on the device since the last synchronisation, into LAMMPS: deletion
+// from the bond arrays, breaks/local records (the DE state itself is not needed)
+void VerletDEMGPU::process_events()
+{
+  std::vector<gpu_dem::Event> ev;
+  try {
+    engine->download_events(ev);
+  } catch (std::exception &e) {
+    error->one(FLERR, "Run style verlet/gpu: {}", e.what());
   }
   // events in the order the CPU finds them: by step, then by bond-list entry
   std::stable_sort(ev.begin(), ev.end(), [](const gpu_dem::Event &a, const gpu_dem::Event &b) {
@@ -567,13 +578,15 @@ void VerletDEMGPU::reverse_ghost_forces()
   engine->upload_forces(atom->f[0], atom->torque[0], kt.data(), kr.data());
 }
 
-// steps whose end the host must see: output, host fixes due, the last step of the run
-bool VerletDEMGPU::sync_step(bigint n)
+// what the host must see at the end of step n: the whole state (output, host end_of_step
+// fixes, the last step of the run), only the link events (a breaks/local record due), nothing
+int VerletDEMGPU::sync_step(bigint n)
 {
-  if (n == output->next || n == update->laststep) return true;
+  if (n == output->next || n == update->laststep) return SYNC_FULL;
+  int kind = SYNC_NONE;
   for (auto &h : host_fixes)
-    if (n % h.period == 0) return true;
-  return false;
+    if (n % h.period == 0) kind = std::max(kind, h.store_local ? (int) SYNC_EVENTS : (int) SYNC_FULL);
+  return kind;
 }
 
 void VerletDEMGPU::run(int n)
@@ -603,6 +616,7 @@ void VerletDEMGPU::run(int n)
 
     const bigint ntimestep = ++update->ntimestep;
     ev_set(ntimestep);
+    int sync = SYNC_FULL;
 
     try {
       if (decide_reneighbor(st.reneighbor)) {
@@ -619,8 +633,8 @@ void VerletDEMGPU::run(int n)
       engine->compute_forces(time);
       if (ghosts) reverse_ghost_forces();
       engine->finish_step();
-      const bool sync = sync_step(ntimestep);
-      if (!sync && i + 1 < n) {
+      sync = sync_step(ntimestep);
+      if (sync == SYNC_NONE && i + 1 < n) {
         engine->begin_step();
         started = true;
         timer->stamp(Timer::PAIR);
@@ -638,6 +652,17 @@ void VerletDEMGPU::run(int n)
     if (st.error == 2)
       error->all(FLERR, "Fix dem/timestep: the stable time step fell below min (set by DE {})",
                  atom->tag[st.error_index]);
+
+    if (sync == SYNC_EVENTS) {
+      // a breaks/local record is due: the events are enough
+      timer->stamp();
+      process_events();
+      apply_dt(st.dt);
+      for (auto &h : host_fixes)
+        if (h.store_local && ntimestep % h.period == 0) h.fix->post_force(vflag);
+      timer->stamp(Timer::MODIFY);
+      continue;
+    }
 
     // a synchronised step: the host sees the end of the step as on the CPU
     timer->stamp();
@@ -673,6 +698,7 @@ void VerletDEMGPU::run(int n)
 void VerletDEMGPU::configure_engine() {}
 void VerletDEMGPU::upload_all() {}
 void VerletDEMGPU::sync_host() {}
+void VerletDEMGPU::process_events() {}
 void VerletDEMGPU::diagnostic_pass() {}
 void VerletDEMGPU::setup(int flag) { Verlet::setup(flag); }
 void VerletDEMGPU::setup_minimal(int flag) { Verlet::setup_minimal(flag); }
@@ -682,7 +708,7 @@ bool VerletDEMGPU::decide_reneighbor(int) { return false; }
 void VerletDEMGPU::reneighbor() {}
 void VerletDEMGPU::exchange_ghost_kinematics() {}
 void VerletDEMGPU::reverse_ghost_forces() {}
-bool VerletDEMGPU::sync_step(bigint) { return true; }
+int VerletDEMGPU::sync_step(bigint) { return SYNC_FULL; }
 void VerletDEMGPU::run(int n) { Verlet::run(n); }
 
 #endif

@@ -63,12 +63,14 @@ class VerletDEMGPU : public Verlet {
   void configure_engine();
   void to_device();
   void upload_all();
+  enum { SYNC_NONE = 0, SYNC_EVENTS = 1, SYNC_FULL = 2 };
   void sync_host();
+  void process_events();
   void diagnostic_pass();
   bool decide_reneighbor(int device_flag);
   void reneighbor();
   void apply_dt(double dt);
-  bool sync_step(bigint n);
+  int sync_step(bigint n);
   void exchange_ghost_kinematics();
   void reverse_ghost_forces();
 };
