@@ -10,6 +10,9 @@
    zeta (G_f proportional to (1+zeta) T^2 / E_mu, physics.md section 3) and small corrections of
    the input E and nu (the pre-peak damage of the strength tests lowers the secant E and moves
    nu), until every quantity is within its tolerance. phi_i, phi_c and gamma are fixed inputs.
+   The iteration (Broyden, on ln E_in, nu_in, ln T, ln(1+zeta), ln(C0/T)) starts from the
+   identified C30/37 set (REFERENCE) scaled to the targets and corrected by one Newton step
+   (reference_start); doc/calibration.rst, "Other strength classes", gives C20/25 and C50/60.
 
     from demconcrete.identify import identify, C30_37
     result = identify("prism_1.data", C30_37, workdir="calib")
@@ -115,6 +118,57 @@ def converged(err):
     return all(abs(err[k]) <= TOLERANCES[k] for k in TOLERANCES)
 
 
+# The identified C30/37 set at R = 7-14 mm, gamma 1.35 (examples/common/c30_37.in): input
+# parameters relative to its targets and what it achieved (mean of seeds 1 and 3). The default
+# start of identify() extrapolates from it (reference_start). For another DE size or gamma the
+# start is farther (zeta and T/sigma_t depend on them) and the iteration needs more steps; pass
+# start= to identify() then.
+REFERENCE = {"E_in": 1.013626, "nu_in": 0.137133, "T": 0.332330, "C0_T": 12.63025,
+             "zeta": 27.7529, "E": 0.996058, "nu": 0.201815, "sigma_t": 0.996845,
+             "lch": 0.559402, "ratio": 13.04365}
+
+
+def initial_jacobian():
+    """Guessed d r / d x: rows E, nu, sigma_t, l_ch, sigma_c/sigma_t (residuals, log except nu);
+    columns ln E_in, nu_in, ln T, ln(1+zeta), ln(C0/T). At fixed zeta and C0/T the tension and
+    compression responses are homogeneous of degree 1 in T (the link laws are), hence the zeros
+    in the ln T column. The nu row is the measured sensitivity of the C30/37 identification
+    (d nu / d nu_in = 2.3 to 2.9, and about -0.8 on ln E: the lateral links soften early in
+    compression, doc/developer.md); with 1 there the first iterations oscillated between the
+    step bounds of nu."""
+    return np.array([[1.0, -0.8, 0.0, -0.02, 0.0],
+                     [0.0, 2.5, 0.0, 0.03, 0.03],
+                     [0.0, 0.0, 1.0, 0.33, 0.05],
+                     [0.0, 0.0, 0.0, 0.27, 0.5],
+                     [0.0, 0.0, 0.0, -0.2, 0.5]])
+
+
+def reference_start(targets, J=None, ref=REFERENCE):
+    """Start of the iteration: the reference set's dimensionless parameters scaled to the
+    targets, corrected by one Newton step on the residuals it would have for these targets
+    (l_ch and sigma_c/sigma_t differ between strength classes; E, nu, sigma_t by the reference's
+    own small misfit). The step is bounded like the iteration's steps (twice)."""
+    J = initial_jacobian() if J is None else J
+    lch_t = targets["E"] * targets["Gf"] / targets["sigma_t"] ** 2
+    r = np.array([math.log(ref["E"]), ref["nu"] - targets["nu"], math.log(ref["sigma_t"]),
+                  math.log(ref["lch"] / lch_t),
+                  math.log(ref["ratio"] / (targets["sigma_c"] / targets["sigma_t"]))])
+    step = -np.linalg.solve(J, r)
+    scale = np.max(np.abs(step) / (2 * STEP_LIMITS))
+    if scale > 1:
+        step /= scale
+    E = ref["E_in"] * targets["E"] * math.exp(step[0])
+    nu = ref["nu_in"] + (targets["nu"] - 0.2) + step[1]
+    T = ref["T"] * targets["sigma_t"] * math.exp(step[2])
+    zeta = max((1 + ref["zeta"]) * math.exp(step[3]) - 1, 0.0)
+    C0 = T * ref["C0_T"] * math.exp(step[4])
+    return {"E": float(E), "nu": float(nu), "T": float(T), "C0": float(C0), "zeta": float(zeta)}
+
+
+# bounds of one step of the iteration on x (ln E_in, nu_in, ln T, ln(1+zeta), ln(C0/T))
+STEP_LIMITS = np.array([0.2, 0.08, 0.7, 0.8, 0.6])
+
+
 def identify(data, targets, workdir, phi_i=20.0, phi_c=30.0, gamma=1.35, start=None,
              hentz=None, max_iter=12, log=print):
     """Identify (E, nu input with fitted a, b, c; T, C0, zeta) for the targets on a packing.
@@ -132,13 +186,7 @@ def identify(data, targets, workdir, phi_i=20.0, phi_c=30.0, gamma=1.35, start=N
     # physically guessed Jacobian (see the module docstring and doc/calibration.rst)
     lch_t = targets["E"] * targets["Gf"] / targets["sigma_t"] ** 2
     ratio_t = targets["sigma_c"] / targets["sigma_t"]
-    # start: what the C30/37 identification at R = 7-14 mm needed (doc/calibration.rst):
-    # a local T well below sigma_t (ductile links redistribute), C0/T about 14, large zeta
-    p = {"E": 1.054 * targets["E"], "nu": 0.4 * targets["nu"], "T": 0.269 * targets["sigma_t"],
-         "C0": 3.79 * targets["sigma_t"], "phi_i": phi_i, "phi_c": phi_c, "zeta": 60.0,
-         "hentz": tuple(hentz), "gamma": gamma}
-    if start:
-        p.update(start)
+    p = {"phi_i": phi_i, "phi_c": phi_c, "hentz": tuple(hentz), "gamma": gamma}
 
     def to_x(q):
         return np.array([math.log(q["E"]), q["nu"], math.log(q["T"]), math.log(1 + q["zeta"]),
@@ -157,15 +205,14 @@ def identify(data, targets, workdir, phi_i=20.0, phi_c=30.0, gamma=1.35, start=N
                          math.log(m["E"] * m["Gf"] / m["sigma_t"] ** 2 / lch_t),
                          math.log(m["sigma_c"] / m["sigma_t"] / ratio_t)])
 
-    # d r / d x: rows E, nu, sigma_t, l_ch, sigma_c/sigma_t; columns ln E_in, nu_in, ln T,
-    # ln(1+zeta), ln(C0/T). At fixed zeta and C0/T the tension and compression responses are
-    # homogeneous of degree 1 in T (the link laws are), hence the zeros in the ln T column.
-    J = np.array([[1.0, 0.0, 0.0, -0.02, 0.0],
-                  [0.0, 1.0, 0.0, 0.03, 0.03],
-                  [0.0, 0.0, 1.0, 0.33, 0.05],
-                  [0.0, 0.0, 0.0, 0.27, 0.5],
-                  [0.0, 0.0, 0.0, -0.2, 0.5]])
-    lim = np.array([0.2, 0.08, 0.7, 0.8, 0.6])
+    J = initial_jacobian()
+    # start: one Newton step with J from the identified C30/37 set (REFERENCE), whose
+    # dimensionless parameters (E_in/E, T/sigma_t, zeta, C0/T) give the targets' E, nu and
+    # sigma_t but the reference's l_ch and sigma_c/sigma_t
+    p.update(reference_start(targets, J))
+    if start:
+        p.update(start)
+    lim = STEP_LIMITS
     history = []
     best = None
     x_prev = r_prev = None

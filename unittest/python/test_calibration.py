@@ -2,7 +2,8 @@
 fresh packing (seed 2, not the calibration seed 1) of the same statistics (radii uniform in
 [7, 14] mm, gamma 1.35, 0.2 x 0.2 x 0.4 m prism, 1.8k DEs): E, nu, sigma_c, sigma_t within 5 %
 and G_f within 15 % of the fib MC2010 targets, sigma_c/sigma_t in [8, 14], and the failure modes
-(doc/calibration.rst). One direct tension and one compression run, about 1 minute on one core."""
+(doc/calibration.rst). One direct tension and one compression run, about 1 minute on one core.
+The other shipped strength classes (C20/25) are only read back and compared (a few seconds)."""
 import os
 
 import numpy as np
@@ -84,3 +85,72 @@ def test_c30_37_failure_modes(fresh):
     assert ok["compression_distributed"], c["failure"]
     # tension breaks links in tension; compression breaks a share of them in shear
     assert t["failure"]["tension"] > 0.9 * t["failure"]["n"]
+
+
+# the shipped parameter sets of other strength classes (doc/calibration.rst, "Other strength
+# classes"): same DE size, gamma and procedure as C30/37; cheap checks only (no virtual test).
+# C50/60 converged too but is not shipped: G_f +26 % on the fresh seed 2 (inclined crack).
+SHIPPED = {20: "c20_25.in", 30: "c30_37.in"}
+
+
+def _read_set(path):
+    """Include a shipped parameter file in LAMMPS (bond_style dem/concrete); return gamma, the
+    coefficient string LAMMPS holds and the achieved values of the file's header."""
+    import re
+    from lammps import lammps
+    lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    for cmd in ("units si", "atom_style bpm/sphere", "newton on off", "region b block 0 1 0 1 0 1",
+                "create_box 1 b bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 10",
+                "special_bonds lj 0 1 1 coul 1 1 1", "pair_style dem/contact",
+                "bond_style dem/concrete", f"include {path}"):
+        lmp.command(cmd)
+    gamma = float(lmp.extract_variable("concrete_gamma"))
+    coeff = lmp.extract_variable("concrete_coeff").split()
+    lmp.close()
+    head = open(path).read()
+    ach = re.search(r"achieved: E ([\d.]+) GPa .*? nu ([\d.]+) .*? sigma_c ([\d.]+) MPa .*? "
+                    r"sigma_t ([\d.]+) MPa .*? Gf ([\d.]+) J", head)
+    E, nu, sc, st, gf = (float(v) for v in ach.groups())
+    return gamma, coeff, {"E": E * 1e9, "nu": nu, "sigma_c": sc * 1e6, "sigma_t": st * 1e6, "Gf": gf}
+
+
+def test_strength_class_sets_parse_and_order():
+    sets = {fck: _read_set(os.path.join(EXAMPLES, "common", f)) for fck, f in SHIPPED.items()}
+    for fck, (gamma, coeff, ach) in sets.items():
+        tg = idf.mc2010_targets(fck)
+        assert gamma == pytest.approx(1.35)
+        assert coeff[0] == "macro" and coeff[8] == "hentz"
+        # the identification's own tolerances (2 %, nu 0.006, G_f 5 %) on the calibration seeds
+        for k, tol in idf.TOLERANCES.items():
+            if k == "nu":
+                assert abs(ach[k] - tg[k]) <= tol + 1e-3, (fck, k)
+            else:
+                assert ach[k] == pytest.approx(tg[k], rel=tol + 5e-3), (fck, k)
+        assert 8 <= ach["sigma_c"] / ach["sigma_t"] <= 15
+    f = sorted(sets)
+    for k in ("E", "sigma_c", "sigma_t"):
+        assert all(sets[a][2][k] < sets[b][2][k] for a, b in zip(f, f[1:])), k
+    # local strengths T (coeff 3) and C0 (coeff 4) rise with the class; zeta (coeff 7) falls
+    # (shorter Hillerborg length l_ch = E G_f / sigma_t^2 of the stronger concretes)
+    for i, up in ((3, True), (4, True), (7, False)):
+        v = [float(sets[c][1][i]) for c in f]
+        assert v == sorted(v, reverse=not up), (i, v)
+
+
+def test_reference_start_is_the_c30_37_set():
+    # the default start of the identification, for the C30/37 targets, is the shipped set
+    # corrected by one Newton step on its own (sub-tolerance) misfit
+    s = idf.reference_start(idf.C30_37)
+    p = dict(E=34.0077e9, nu=0.137133, T=962583, C0=1.21577e7, zeta=27.7529)
+    for k in p:
+        assert s[k] == pytest.approx(p[k], rel=0.02, abs=0.002), k
+
+
+def test_report_header_lists_every_calibration_seed():
+    import types
+    from demconcrete.calibrate import calibration_specimens
+    a = types.SimpleNamespace(data=None, seed=[1, 3])
+    txt = calibration_specimens(a, [{"n": 1776}, {"n": 1749}])
+    assert "seeds 1 (1776 DEs) and 3 (1749 DEs)" in txt and "averages" in txt
+    a.seed = [1]
+    assert calibration_specimens(a, [{"n": 1776}]) == "seed 1 (1776 DEs)"
