@@ -50,6 +50,12 @@ class BondDEMLink : public BondBPM, public DEMC::LinkStyle {
   int history_size() const { return nhistory; }
   double **history_rows() { return fix_bond_history->bondstore; }
   const char *breaks_fix_id() const { return id_fix_breaks; }
+  // the counts and elastic energy of the last force evaluation, computed on the device
+  void set_device_diagnostics(const double *cnt, double e_el)
+  {
+    for (int k = 0; k < DEMC::CNT_N; k++) counts_local[k] = cnt[k];
+    e_el_local = e_el;
+  }
   int breaks_period() const { return breaks_freq; }
   void device_event(int n, int i1, int i2, int event, double time, const double *pos, int removed);
 

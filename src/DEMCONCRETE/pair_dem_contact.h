@@ -41,6 +41,11 @@ class PairDEMContact : public PairGranHookeHistory {
   const std::vector<demc::ContactParams> &contact_table() const { return params; }
   int freeze_bit() const { return freeze_group_bit; }
   class FixNeighHistory *history_fix() const { return fix_history; }
+  void set_device_diagnostics(double ncontacts, double e_el)
+  {
+    ncontact_local = ncontacts;
+    e_el_local = e_el;
+  }
 
  protected:
   std::vector<demc::ContactParams> params;    // (ntypes+1)^2, symmetric

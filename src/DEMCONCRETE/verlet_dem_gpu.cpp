@@ -451,14 +451,27 @@ void VerletDEMGPU::process_events()
 }
 
 // what LAMMPS's computes and outputs read besides the state: link and contact counts and
-// energies, virial, fix energies; forces are the device's
+// energies (from device reductions), and, when this step tallies energies or the virial
+// (eflag/vflag: pe, press, ...), the styles' own re-evaluation on the host; fix energies;
+// forces are the device's
 void VerletDEMGPU::diagnostic_pass()
 {
-  update->setupflag = 1;    // the styles rebuild forces without advancing any history
-  force_clear();
-  if (force->pair) force->pair->compute(eflag, vflag);
-  if (atom->molecular && force->bond) force->bond->compute(eflag, vflag);
-  update->setupflag = 0;
+  if (eflag || vflag) {
+    update->setupflag = 1;    // the styles rebuild forces without advancing any history
+    force_clear();
+    if (force->pair) force->pair->compute(eflag, vflag);
+    if (atom->molecular && force->bond) force->bond->compute(eflag, vflag);
+    update->setupflag = 0;
+  } else {
+    double cnt[3], el, nc, ec;
+    try {
+      engine->diagnostics(cnt, el, nc, ec);
+    } catch (std::exception &e) {
+      error->one(FLERR, "Run style verlet/gpu: {}", e.what());
+    }
+    if (links) links->set_device_diagnostics(cnt, el);
+    if (contacts) contacts->set_device_diagnostics(nc, ec);
+  }
   for (auto &fix : diag_fixes) fix->post_force(vflag);
   try {
     std::vector<double> kt(3 * (atom->nlocal + atom->nghost)), kr(kt.size());

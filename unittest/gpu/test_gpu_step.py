@@ -68,7 +68,8 @@ def state(L):
 
 
 def counts(L):
-    return {"intact": L.extract_compute("links", 0, 1)[0], "tension": L.extract_compute("links", 0, 1)[3],
+    return {"e_links": L.extract_compute("en", 0, 1)[0], "e_contacts": L.extract_compute("en", 0, 1)[1],
+            "intact": L.extract_compute("links", 0, 1)[0], "tension": L.extract_compute("links", 0, 1)[3],
             "shear": L.extract_compute("links", 0, 1)[4], "contacts": L.extract_compute("links", 0, 1)[6],
             "vz": L.extract_variable("vz"), "dt": L.extract_global("dt"), "time": L.extract_global("atime")}
 
@@ -127,6 +128,10 @@ def test_impact_breakage_and_determinism(specimen):
             assert abs(c[mode] - c_cpu[mode]) <= 0.005 * c_cpu[mode], mode
         assert abs(c["vz"] - c_cpu["vz"]) <= 0.005 * abs(c_cpu["vz"])
     assert (x_g1 == x_g2).all() and c_g1 == c_g2, "two deterministic GPU runs differ"
+    # the computes' counts and energies (device reductions on output steps)
+    assert c_g1["intact"] == c_cpu["intact"] and c_g1["contacts"] == c_cpu["contacts"]
+    for e in ("e_links", "e_contacts"):
+        assert abs(c_g1[e] - c_cpu[e]) <= 1e-9 * abs(c_cpu[e]), e
     print(f"GPU vs CPU: {int((x_g1 == x_cpu).all(axis=1).sum())}/{len(x_cpu)} DEs bit-identical")
 
 

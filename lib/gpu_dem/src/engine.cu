@@ -149,10 +149,11 @@ namespace {
                              const int *clinked, const double *x, const double *v,
                              const double *w, const double *radius, const double *rmass,
                              const int *type, const int *mask, PairOut *out, double *f,
-                             double *t, double *kt, double *kr, double *acc)
+                             double *t, double *kt, double *kr, double *acc, double *ce_el)
   {
     const int c = blockIdx.x * blockDim.x + threadIdx.x;
     if (c >= nc) return;
+    ce_el[c] = 0.0;
     PairOut o;
     o.active = 0;
     o.evaluated = 0;
@@ -182,6 +183,7 @@ namespace {
     cfs[3 * c + 1] = cs.Fs.y;
     cfs[3 * c + 2] = cs.Fs.z;
     ctouch[c] = r.touching;
+    if (r.touching) ce_el[c] = r.e_el;
     o.evaluated = 1;
     o.w0 = r.w_fric;
     o.w1 = r.w_damp;
@@ -239,10 +241,11 @@ namespace {
                           const int *lcand, int *clinked, const double *x, const double *v,
                           const double *w, const double *radius, const int *type,
                           PairOut *out, Event *events, int evcap, DevStatus *st, double *f,
-                          double *t, double *kt, double *kr, double *acc)
+                          double *t, double *kt, double *kr, double *acc, double *le_el)
   {
     const int l = blockIdx.x * blockDim.x + threadIdx.x;
     if (l >= nl) return;
+    le_el[l] = 0.0;
     PairOut o;
     o.active = 0;
     o.evaluated = 0;
@@ -282,6 +285,7 @@ namespace {
       if (lcand[l] >= 0) clinked[lcand[l]] = 0;    // the pair may touch from the next step
     } else {
       o.active = 1;
+      le_el[l] = r.e_el;
     }
     if (!ATOMIC) {
       o.F = r.F;
@@ -508,6 +512,40 @@ namespace {
     *dtp = dt;
   }
 
+  // per block: link counts by class, link energy, contacts, contact energy (weights: the share
+  // of the pair this rank books, as the CPU styles do)
+  constexpr int NDIAG = 6;
+  __global__ void k_diag(int nl, int nc, int nlocal, int newton_pair, const int *li1,
+                         const int *li2, const int *ltype, const double *hist,
+                         const demc::AnyLinkParams *lp, const double *le_el, const int *ca,
+                         const int *cb, const int *ctouch, const double *ce_el, double *blocksum)
+  {
+    __shared__ double sh[NDIAG][BLOCK];
+    const int k = blockIdx.x * blockDim.x + threadIdx.x;
+    double v[NDIAG] = {0, 0, 0, 0, 0, 0};
+    if (k < nl && ltype[k] > 0) {
+      const double w = (li1[k] < nlocal ? 0.5 : 0.0) + (li2[k] < nlocal ? 0.5 : 0.0);
+      double h[NH];
+      for (int q = 0; q < NH; q++) h[q] = hist[(size_t) q * nl + k];
+      v[demc::any_link_class(lp[ltype[k]], h)] += w;
+      v[3] += w * le_el[k];
+    }
+    if (k < nc && ctouch[k]) {
+      const double w = newton_pair ? 1.0 : (ca[k] < nlocal ? 0.5 : 0.0) + (cb[k] < nlocal ? 0.5 : 0.0);
+      v[4] += w;
+      v[5] += w * ce_el[k];
+    }
+    for (int q = 0; q < NDIAG; q++) sh[q][threadIdx.x] = v[q];
+    __syncthreads();
+    for (int s = BLOCK / 2; s > 0; s >>= 1) {
+      if (threadIdx.x < s)
+        for (int q = 0; q < NDIAG; q++) sh[q][threadIdx.x] += sh[q][threadIdx.x + s];
+      __syncthreads();
+    }
+    if (threadIdx.x == 0)
+      for (int q = 0; q < NDIAG; q++) blocksum[(size_t) blockIdx.x * NDIAG + q] = sh[q][0];
+  }
+
 }    // namespace
 
 // ------------------------------------------------------------------------------------------
@@ -531,12 +569,14 @@ struct Engine::Impl {
   DevArray<double> hist;
   DevArray<PairOut> lout;
   DevArray<int> lstart, lentry;
+  DevArray<double> le_el;
 
   int nc = 0;
   DevArray<int> ca, cb, cown, ctouch, clinked;
   DevArray<double> cfs;
   DevArray<PairOut> cout;
   DevArray<int> cstart, centry;
+  DevArray<double> ce_el, diag;
   std::vector<int> h_ca, h_cb;
 
   DevArray<MinIdx> blockmin;
@@ -554,6 +594,7 @@ struct Engine::Impl {
                     &cb, &cown, &ctouch, &clinked, &cstart, &centry})
       a->total = &bytes;
     lout.total = cout.total = &bytes;
+    le_el.total = ce_el.total = diag.total = &bytes;
     events.total = &bytes;
   }
 
@@ -717,6 +758,8 @@ void Engine::upload_links(int nl, const int *i1, const int *i2, const int *type,
   for (int l = 0; l < nl; l++)
     for (int k = 0; k < nh && k < NH; k++) soa[(size_t) k * nl + l] = hist[(size_t) l * nh + k];
   d->hist.upload(soa.data(), (size_t) NH * nl, "upload link history");
+  d->le_el.reserve(nl > 0 ? nl : 1, "cudaMalloc link energies");
+  check(cudaMemset(d->le_el.p, 0, (nl > 0 ? nl : 1) * sizeof(double)), "clear link energies");
   if (d->s.deterministic) {
     d->lout.reserve(nl > 0 ? nl : 1, "cudaMalloc link results");
     d->build_csr(nl, i1, i2, d->s.newton_bond != 0, d->lstart, d->lentry, "upload link lists");
@@ -748,6 +791,8 @@ void Engine::upload_contacts(int nc, const int *a, const int *b, const int *owne
   d->cfs.upload(fs, 3 * (size_t) nc, "upload contact history");
   d->ctouch.upload(touch, nc, "upload contact history");
   d->clinked.upload(linked, nc, "upload contact flags");
+  d->ce_el.reserve(nc > 0 ? nc : 1, "cudaMalloc contact energies");
+  check(cudaMemset(d->ce_el.p, 0, (nc > 0 ? nc : 1) * sizeof(double)), "clear contact energies");
   if (d->s.deterministic) {
     d->cout.reserve(nc > 0 ? nc : 1, "cudaMalloc contact results");
     d->build_csr(nc, a, b, d->s.newton_pair != 0, d->cstart, d->centry, "upload contact lists");
@@ -787,12 +832,12 @@ void Engine::compute_forces(double time)
     k_contacts<false><<<blocks(D.nc), BLOCK, 0, D.stream>>>(
         P, D.nc, D.nlocal, D.dt.p, D.ca.p, D.cb.p, D.cown.p, D.cfs.p, D.ctouch.p, D.clinked.p,
         D.x.p, D.v.p, D.w.p, D.radius.p, D.rmass.p, D.type.p, D.mask.p, D.cout.p, nullptr,
-        nullptr, nullptr, nullptr, nullptr);
+        nullptr, nullptr, nullptr, nullptr, D.ce_el.p);
     check_kernel("k_contacts (contact law)");
     k_links<false><<<blocks(D.nl), BLOCK, 0, D.stream>>>(
         P, D.nl, D.nlocal, D.dt.p, time, D.li1.p, D.li2.p, D.ltype.p, D.hist.p, D.lcand.p,
         D.clinked.p, D.x.p, D.v.p, D.w.p, D.radius.p, D.type.p, D.lout.p, D.events.p, D.evcap,
-        D.st.p, nullptr, nullptr, nullptr, nullptr, nullptr);
+        D.st.p, nullptr, nullptr, nullptr, nullptr, nullptr, D.le_el.p);
     check_kernel("k_links (link laws)");
     k_gather<<<blocks(D.nall), BLOCK, 0, D.stream>>>(P, D.nall, D.nlocal, D.cstart.p, D.centry.p,
                                                     D.cout.p, D.cown.p, D.lstart.p, D.lentry.p,
@@ -807,12 +852,12 @@ void Engine::compute_forces(double time)
   k_contacts<true><<<blocks(D.nc), BLOCK, 0, D.stream>>>(
       P, D.nc, D.nlocal, D.dt.p, D.ca.p, D.cb.p, D.cown.p, D.cfs.p, D.ctouch.p, D.clinked.p,
       D.x.p, D.v.p, D.w.p, D.radius.p, D.rmass.p, D.type.p, D.mask.p, nullptr, D.f.p, D.t.p,
-      D.kt.p, D.kr.p, D.acc.p);
+      D.kt.p, D.kr.p, D.acc.p, D.ce_el.p);
   check_kernel("k_contacts (contact law, atomics)");
   k_links<true><<<blocks(D.nl), BLOCK, 0, D.stream>>>(
       P, D.nl, D.nlocal, D.dt.p, time, D.li1.p, D.li2.p, D.ltype.p, D.hist.p, D.lcand.p,
       D.clinked.p, D.x.p, D.v.p, D.w.p, D.radius.p, D.type.p, nullptr, D.events.p, D.evcap,
-      D.st.p, D.f.p, D.t.p, D.kt.p, D.kr.p, D.acc.p);
+      D.st.p, D.f.p, D.t.p, D.kt.p, D.kr.p, D.acc.p, D.le_el.p);
   check_kernel("k_links (link laws, atomics)");
 }
 
@@ -862,6 +907,29 @@ void Engine::download_events(std::vector<Event> &ev)
   ev.resize(n);
   D.events.download(ev.data(), n, "download events");
   check(cudaMemset(&D.st.p->nevents, 0, sizeof(int)), "clear events");
+}
+
+void Engine::diagnostics(double *link_counts, double &link_energy, double &contacts,
+                         double &contact_energy)
+{
+  Impl &D = *d;
+  const int n = D.nl > D.nc ? D.nl : D.nc;
+  const int nb = blocks(n);
+  D.diag.reserve((size_t) nb * NDIAG, "cudaMalloc diagnostics");
+  k_diag<<<nb, BLOCK, 0, D.stream>>>(D.nl, D.nc, D.nlocal, D.s.newton_pair, D.li1.p, D.li2.p,
+                                     D.ltype.p, D.hist.p, D.lp.p, D.le_el.p, D.ca.p, D.cb.p,
+                                     D.ctouch.p, D.ce_el.p, D.diag.p);
+  check_kernel("k_diag (link and contact counts)");
+  check(cudaStreamSynchronize(D.stream), "diagnostics");
+  std::vector<double> b((size_t) nb * NDIAG);
+  D.diag.download(b.data(), b.size(), "download diagnostics");
+  double sum[NDIAG] = {0, 0, 0, 0, 0, 0};
+  for (int k = 0; k < nb; k++)
+    for (int q = 0; q < NDIAG; q++) sum[q] += b[(size_t) k * NDIAG + q];
+  for (int q = 0; q < 3; q++) link_counts[q] = sum[q];
+  link_energy = sum[3];
+  contacts = sum[4];
+  contact_energy = sum[5];
 }
 
 }    // namespace gpu_dem

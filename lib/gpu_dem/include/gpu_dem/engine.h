@@ -113,6 +113,11 @@ class Engine {
   // wait for the device and report
   StepStatus status();
   void download_events(std::vector<Event> &ev);    // and clears them
+  // what the computes read after the last force evaluation, this rank's share (links across
+  // ranks count half): links per demc::LinkClass (3), their elastic energy, touching contacts,
+  // their elastic energy; summed in a fixed order (reproducible)
+  void diagnostics(double *link_counts, double &link_energy, double &contacts,
+                   double &contact_energy);
 
  private:
   struct Impl;
