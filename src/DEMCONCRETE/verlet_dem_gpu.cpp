@@ -146,6 +146,10 @@ void VerletDEMGPU::init()
   if (domain->box_change && (domain->xperiodic || domain->yperiodic || domain->zperiodic))
     error->all(FLERR, "Run style verlet/gpu does not support a changing periodic box");
 
+  // every fix must be one the device runs or one the host can serve at synchronisations;
+  // checked before the device is looked for, so a script can be checked on any machine
+  classify_fixes();
+
   // the device: package gpu settings (our fix GPU, or LAMMPS's own GPU package fix)
   Fix *pkg = modify->get_fix_by_id("package_gpu");
   int ngpu = 0;
@@ -187,7 +191,6 @@ void VerletDEMGPU::init()
                      "device {}: {}), {} accumulation\n", ngpu, ngpu > 1 ? "s" : "", device,
                      engine->device_name(), deterministic ? "deterministic" : "atomic");
   }
-  classify_fixes();
 #endif
 }
 

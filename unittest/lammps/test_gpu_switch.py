@@ -62,3 +62,35 @@ def test_package_gpu_bad_keyword():
     out = p.stdout + p.stderr
     assert p.returncode != 0
     assert ("unknown keyword neigh" in out) or ("built without CUDA" in out), out[-2000:]
+
+
+def _cuda_compiled():
+    return "CUDA support: compiled in" in _lmp([], "dem/info\n").stdout
+
+
+def test_unsupported_fix_is_named():
+    if not _cuda_compiled():
+        pytest.skip("built without CUDA: -sf gpu stops before the fixes are checked")
+    p = _lmp(["-sf", "gpu"], SCRIPT.replace("fix integ all nve/sphere", "fix integ all nve/sphere\nfix v all viscous 0.1"))
+    out = p.stdout + p.stderr
+    assert p.returncode != 0
+    assert "cannot run fix v (style viscous)" in out, out[-2000:]
+
+
+def test_slab_example_passes_the_gpu_checks(tmp_path):
+    """Every fix and style of examples/slab-impact/in.slab is one the device step runs: with
+    -sf gpu the run gets past the style and fix checks (and stops only for want of a device)."""
+    if _has_device():
+        pytest.skip("a CUDA device is visible: the GPU tests run the scene")
+    import os
+    from demtest import EXAMPLES
+    case = os.path.join(EXAMPLES, "slab-impact")
+    gen = os.path.join(os.environ.get("DEMC_BUILD", os.path.join(EXAMPLES, "..", "build")), "dem_specimen")
+    for support in ("simple", "clamped"):
+        p = subprocess.run([LMP, "-in", "in.slab", "-sf", "gpu", "-nocite", "-log", "none", "-var", "time", "1e-5",
+                            "-var", "support", support, "-var", "results", str(tmp_path / support), "-var", "gen", gen],
+                           cwd=case, capture_output=True, text=True, timeout=600)
+        out = p.stdout + p.stderr
+        assert p.returncode != 0
+        assert ("no CUDA device" in out) or ("built without CUDA" in out), out[-2000:]
+        assert "cannot run" not in out and "not supported on the device" not in out
