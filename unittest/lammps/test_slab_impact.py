@@ -41,8 +41,8 @@ def test_reduced_slab_impact(tmp_path):
     c = s["counts"]
     assert c["steel"] == 784 and c["impactor"] == 785 and 12000 < c["concrete"] < 13500
     assert c["des"] == c["concrete"] + c["steel"] + c["impactor"]
-    assert 65000 < c["links_initial"] < 80000
-    assert "links created (gamma 1.35), total %d;" % c["links_initial"] in log
+    assert 75000 < c["links_initial"] < 83000    # the seed: 79,211
+    assert "links created (gamma 1.44), total %d;" % c["links_initial"] in log
     # thermo: time, dt, impactor velocity, broken links by mode, energy terms, remaining time
     names, table = dc.read_log(log)[-1]
     for col in ("Time", "Dt", "v_vz", "v_pen", "c_links[4]", "c_links[5]", "c_en[3]", "c_en[6]", "f_grav",
