@@ -570,6 +570,17 @@ void VerletDEMGPU::reverse_ghost_forces()
   engine->upload_forces(atom->f[0], atom->torque[0], kt.data(), kr.data());
 }
 
+// the errors of fix dem/timestep found by the device reduction
+void VerletDEMGPU::check_status(const gpu_dem::StepStatus &st)
+{
+  if (st.error == 1)
+    error->one(FLERR, "Fix dem/timestep: DE {} has a negative or NaN stiffness sum; check the "
+               "link and contact coefficients", atom->tag[st.error_index]);
+  if (st.error == 2)
+    error->all(FLERR, "Fix dem/timestep: the stable time step fell below min (set by DE {})",
+               atom->tag[st.error_index]);
+}
+
 // steps whose end the host must see: output, host fixes due, the last step of the run
 bool VerletDEMGPU::sync_step(bigint n)
 {
@@ -596,12 +607,7 @@ void VerletDEMGPU::run(int n)
     } catch (std::exception &e) {
       error->one(FLERR, "Run style verlet/gpu: {}", e.what());
     }
-    if (st.error == 1)
-      error->one(FLERR, "Fix dem/timestep: DE {} has a negative or NaN stiffness sum; check the "
-                 "link and contact coefficients", atom->tag[st.error_index]);
-    if (st.error == 2)
-      error->all(FLERR, "Fix dem/timestep: the stable time step fell below min (set by DE {})",
-                 atom->tag[st.error_index]);
+    check_status(st);
     apply_dt(st.dt);
 
     const bigint ntimestep = ++update->ntimestep;
@@ -635,12 +641,7 @@ void VerletDEMGPU::run(int n)
     } catch (std::exception &e) {
       error->one(FLERR, "Run style verlet/gpu: {}", e.what());
     }
-    if (st.error == 1)
-      error->one(FLERR, "Fix dem/timestep: DE {} has a negative or NaN stiffness sum; check the "
-                 "link and contact coefficients", atom->tag[st.error_index]);
-    if (st.error == 2)
-      error->all(FLERR, "Fix dem/timestep: the stable time step fell below min (set by DE {})",
-                 atom->tag[st.error_index]);
+    check_status(st);
 
     // a synchronised step: the host sees the end of the step as on the CPU
     timer->stamp();

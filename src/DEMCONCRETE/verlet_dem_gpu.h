@@ -17,6 +17,7 @@ IntegrateStyle(verlet/gpu,VerletDEMGPU);
 
 namespace gpu_dem {
 class Engine;
+struct StepStatus;
 }
 
 namespace LAMMPS_NS {
@@ -68,6 +69,7 @@ class VerletDEMGPU : public Verlet {
   bool decide_reneighbor(int device_flag);
   void reneighbor();
   void apply_dt(double dt);
+  void check_status(const gpu_dem::StepStatus &st);
   bool sync_step(bigint n);
   void exchange_ghost_kinematics();
   void reverse_ghost_forces();
