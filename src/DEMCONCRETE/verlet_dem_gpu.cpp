@@ -594,6 +594,17 @@ void VerletDEMGPU::reverse_ghost_forces()
   engine->upload_forces(atom->f[0], atom->torque[0], kt.data(), kr.data());
 }
 
+// the errors of fix dem/timestep found by the device reduction
+void VerletDEMGPU::check_status(const gpu_dem::StepStatus &st)
+{
+  if (st.error == 1)
+    error->one(FLERR, "Fix dem/timestep: DE {} has a negative or NaN stiffness sum; check the "
+               "link and contact coefficients", atom->tag[st.error_index]);
+  if (st.error == 2)
+    error->all(FLERR, "Fix dem/timestep: the stable time step fell below min (set by DE {})",
+               atom->tag[st.error_index]);
+}
+
 // what the host must see at the end of step n: the whole state (output, host end_of_step
 // fixes, the last step of the run), only the link events (a breaks/local record due), nothing
 int VerletDEMGPU::sync_step(bigint n)
@@ -622,12 +633,7 @@ void VerletDEMGPU::run(int n)
     } catch (std::exception &e) {
       error->one(FLERR, "Run style verlet/gpu: {}", e.what());
     }
-    if (st.error == 1)
-      error->one(FLERR, "Fix dem/timestep: DE {} has a negative or NaN stiffness sum; check the "
-                 "link and contact coefficients", atom->tag[st.error_index]);
-    if (st.error == 2)
-      error->all(FLERR, "Fix dem/timestep: the stable time step fell below min (set by DE {})",
-                 atom->tag[st.error_index]);
+    check_status(st);
     apply_dt(st.dt);
 
     const bigint ntimestep = ++update->ntimestep;
@@ -662,12 +668,7 @@ void VerletDEMGPU::run(int n)
     } catch (std::exception &e) {
       error->one(FLERR, "Run style verlet/gpu: {}", e.what());
     }
-    if (st.error == 1)
-      error->one(FLERR, "Fix dem/timestep: DE {} has a negative or NaN stiffness sum; check the "
-                 "link and contact coefficients", atom->tag[st.error_index]);
-    if (st.error == 2)
-      error->all(FLERR, "Fix dem/timestep: the stable time step fell below min (set by DE {})",
-                 atom->tag[st.error_index]);
+    check_status(st);
 
     if (sync == SYNC_EVENTS) {
       // a breaks/local record is due: the events are enough
