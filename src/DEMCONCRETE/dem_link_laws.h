@@ -23,6 +23,10 @@ struct InterfaceLinkParams {
 
 namespace DEMC {
 
+  // the laws' classes are the computes' counts
+  static_assert(CNT_INTACT == demc::CLASS_INTACT && CNT_SOFTENING == demc::CLASS_SOFTENING &&
+                    CNT_REMNANT == demc::CLASS_REMNANT,
+                "DEMC::LinkCount must number the states as demc::LinkClass");
   static_assert(sizeof(demc::LinkState) == demc::LINK_STATE_SIZE * sizeof(double),
                 "LinkState must be the bond history layout");
   static_assert(sizeof(demc::SteelState) == demc::STEEL_STATE_SIZE * sizeof(double),
@@ -42,11 +46,7 @@ namespace DEMC {
     {
       return demc::concrete_link_step(p, k, s, dt);
     }
-    static int state_class(const Params &p, const State &s)
-    {
-      if (s.status == demc::LINK_REMNANT) return CNT_REMNANT;
-      return s.dmax > p.T / p.E * s.D0 ? CNT_SOFTENING : CNT_INTACT;
-    }
+    static int state_class(const Params &p, const State &s) { return demc::concrete_link_class(p, s); }
     static bool intact(const State &s) { return s.status == demc::LINK_INTACT; }
     static void tally(double **acc, int i1, int i2, int nlocal, const demc::LinkResult &r)
     {
@@ -74,11 +74,7 @@ namespace DEMC {
     {
       return demc::steel_link_step(p, k, s, dt);
     }
-    // a bar link that has yielded counts as "softening" (no longer elastic)
-    static int state_class(const Params &, const State &s)
-    {
-      return s.eps_p != 0.0 ? CNT_SOFTENING : CNT_INTACT;
-    }
+    static int state_class(const Params &, const State &s) { return demc::steel_link_class(s); }
     static bool intact(const State &s) { return s.status == demc::LINK_INTACT; }
     static void tally(double **acc, int i1, int i2, int nlocal, const demc::SteelResult &r)
     {
@@ -124,8 +120,7 @@ namespace DEMC {
     }
     static int state_class(const Params &p, const State &s)
     {
-      if (s.status == demc::LINK_REMNANT) return CNT_REMNANT;
-      return s.dmax > p.law.T / p.law.E * s.D0 ? CNT_SOFTENING : CNT_INTACT;
+      return demc::interface_link_class(p.law, s);
     }
     static bool intact(const State &s) { return s.status == demc::LINK_INTACT; }
     static void tally(double **acc, int i1, int i2, int nlocal, const InterfaceOut &r)

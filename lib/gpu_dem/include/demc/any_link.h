@@ -14,8 +14,6 @@
 namespace demc {
 
 enum LinkLaw { LAW_NONE = 0, LAW_CONCRETE = 1, LAW_STEEL = 2, LAW_INTERFACE = 3 };
-// the link states the computes count (the same numbering as DEMC::LinkCount)
-enum LinkClass { CLASS_INTACT = 0, CLASS_SOFTENING = 1, CLASS_REMNANT = 2 };
 
 constexpr int ANY_LINK_HISTORY = INTERFACE_STATE_SIZE;
 static_assert(LINK_STATE_SIZE <= ANY_LINK_HISTORY && STEEL_STATE_SIZE <= ANY_LINK_HISTORY,
@@ -107,18 +105,16 @@ DEMC_HD int any_link_class(const AnyLinkParams &p, const double *h)
   if (p.law == LAW_STEEL) {
     SteelState s;
     memcpy(&s, h, sizeof(s));
-    return s.eps_p != 0.0 ? CLASS_SOFTENING : CLASS_INTACT;    // a yielded bar link
+    return steel_link_class(s);
   }
   if (p.law == LAW_CONCRETE) {
     LinkState s;
     memcpy(&s, h, sizeof(s));
-    if (s.status == LINK_REMNANT) return CLASS_REMNANT;
-    return s.dmax > p.concrete.T / p.concrete.E * s.D0 ? CLASS_SOFTENING : CLASS_INTACT;
+    return concrete_link_class(p.concrete, s);
   }
   InterfaceState s;
   memcpy(&s, h, sizeof(s));
-  if (s.status == LINK_REMNANT) return CLASS_REMNANT;
-  return s.dmax > p.iface.T / p.iface.E * s.D0 ? CLASS_SOFTENING : CLASS_INTACT;
+  return interface_link_class(p.iface, s);
 }
 
 }    // namespace demc

@@ -92,6 +92,13 @@ DEMC_HD double link_fracture_energy(const ConcreteParams &p, double S, double D0
   return 0.5 * Ft * (Ft / Kn) * (1.0 + p.zeta);
 }
 
+// LinkClass: a remnant, softening once the opening passed the elastic limit T D0 / E_mu, intact
+DEMC_HD int concrete_link_class(const ConcreteParams &p, const LinkState &s)
+{
+  if (s.status == LINK_REMNANT) return CLASS_REMNANT;
+  return s.dmax > p.T / p.E * s.D0 ? CLASS_SOFTENING : CLASS_INTACT;
+}
+
 DEMC_HD void link_init(LinkState &s, double D0, double S)
 {
   s.D0 = D0;

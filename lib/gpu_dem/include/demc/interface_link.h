@@ -117,6 +117,13 @@ DEMC_HD InterfaceParams mc2010_params(double fcm_MPa, double phi, double Ls,
 // d: x_j - x_i at creation (either sign: only |d| and the radial distance are kept), tb: the
 // bar tangent at the steel DE. The concrete DE must not lie on the bar axis (rho0 > 0): a link
 // beyond a bar end has no direction normal to the bar and is better a concrete link.
+// LinkClass: a remnant, softening once the radial opening passed its elastic limit, intact
+DEMC_HD int interface_link_class(const InterfaceParams &p, const InterfaceState &s)
+{
+  if (s.status == LINK_REMNANT) return CLASS_REMNANT;
+  return s.dmax > p.T / p.E * s.D0 ? CLASS_SOFTENING : CLASS_INTACT;
+}
+
 DEMC_HD void interface_init(InterfaceState &s, vec3 d, double S, double w, vec3 tb)
 {
   s.tb = (1.0 / norm(tb)) * tb;

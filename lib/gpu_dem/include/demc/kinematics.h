@@ -7,6 +7,9 @@
 
 namespace demc {
 
+// The state a link is in, as the computes count them (every link law classifies its links)
+enum LinkClass { CLASS_INTACT = 0, CLASS_SOFTENING = 1, CLASS_REMNANT = 2 };
+
 // What happened to a link in a step (every link law reports one; recorded by breaks/local)
 enum LinkEvent {
   EV_NONE = 0,

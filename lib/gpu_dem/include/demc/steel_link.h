@@ -80,6 +80,12 @@ DEMC_HD SteelSection steel_section(const SteelParams &p, double L0)
   return c;
 }
 
+// LinkClass: a bar link that has yielded counts as softening (no longer elastic)
+DEMC_HD int steel_link_class(const SteelState &s)
+{
+  return s.eps_p != 0.0 ? CLASS_SOFTENING : CLASS_INTACT;
+}
+
 DEMC_HD void steel_init(SteelState &s, double L0)
 {
   s.L0 = L0;
