@@ -35,8 +35,7 @@ def run(lmp, scale, steps, gpu, det, out, tag):
         return {"case": tag, "error": (p.stdout + p.stderr + text)[-800:]}
     loop = re.findall(r"Loop time of ([\d.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", text)[-1]
     t, n, des = float(loop[0]), int(loop[1]), int(loop[2])
-    links = int(re.search(r"create_links: (\d+) links", text).group(1)) + \
-        sum(int(x) for x in re.findall(r"create_links: (\d+) links", text)[1:])
+    links = sum(int(x) for x in re.findall(r"create_links: (\d+) links", text))    # slab + impactor
     mem = re.search(r"device memory ([\d.]+) MB on rank 0 \((\d+) bytes per DE, (\d+) links, (\d+) contact", text)
     r = {"case": tag, "scale": scale, "des": des, "links": links, "steps": n, "loop_s": t, "wall_s": wall,
          "steps_per_s": n / t, "particle_steps_per_s": des * n / t, "link_updates_per_s": links * n / t}
