@@ -14,10 +14,21 @@ pfx=/tmp/dem-dev/pfx
 { nvidia-smi -L; nvcc --version | tail -2; cmake --version | head -1; g++ --version | head -1
   command -v mpirun || echo "no mpirun on this host: serial build"; } 2>&1 | tee "$out/host.txt"
 gen=(); command -v ninja >/dev/null && gen=(-G Ninja)
-# MPI when the host has a working MPI C++ compiler wrapper (then the MPI and MPI+GPU tests run)
+# MPI: the host's, or else Debian's Open MPI brought in .dev/mpi.tar.xz (tools/make_mpi_bundle.sh);
+# on only if a test program builds and runs both alone and under mpirun -np 2 (then the MPI and
+# MPI+GPU tests run)
+if ! command -v mpicxx >/dev/null && [ -f "$root/.dev/mpi.tar.xz" ]; then
+  tar xJf "$root/.dev/mpi.tar.xz" -C /tmp/dem-dev && source "$root/tools/mpi_env.sh" /tmp/dem-dev/ompi
+fi
 mpi=off
-if command -v mpicxx >/dev/null && echo '#include <mpi.h>
-int main(){return 0;}' | mpicxx -x c++ - -o /tmp/dem-mpi-check >/dev/null 2>&1; then mpi=on; fi
+cat > /tmp/dem-mpi-check.cpp <<'CPP'
+#include <mpi.h>
+#include <cstdio>
+int main(int argc, char **argv) { MPI_Init(&argc, &argv); int n, s = 1, t = 0; MPI_Comm_size(MPI_COMM_WORLD, &n);
+  MPI_Allreduce(&s, &t, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD); if (t != n) return 1; MPI_Finalize(); return 0; }
+CPP
+if command -v mpicxx >/dev/null && mpicxx /tmp/dem-mpi-check.cpp -o /tmp/dem-mpi-check >/dev/null 2>&1 &&
+   timeout 60 /tmp/dem-mpi-check && timeout 60 mpirun -np 2 /tmp/dem-mpi-check; then mpi=on; fi
 echo "MPI build: $mpi" | tee -a "$out/host.txt"
 cmake -S "$root" -B /tmp/dem-build "${gen[@]}" -DCMAKE_BUILD_TYPE=Release \
   -DLAMMPS_SOURCE_DIR=/tmp/dem-dev/lammps-4Feb2025 -DBUILD_MPI=$mpi \
@@ -25,6 +36,11 @@ cmake -S "$root" -B /tmp/dem-build "${gen[@]}" -DCMAKE_BUILD_TYPE=Release \
   -DPython3_EXECUTABLE="$(command -v python3)" > "$out/configure.log" 2>&1 || { tail -30 "$out/configure.log"; exit 1; }
 cmake --build /tmp/dem-build -j "$(nproc)" > "$out/build.log" 2>&1 || { grep -B2 -A5 -i error "$out/build.log" | head -60; exit 1; }
 echo dem/info | /tmp/dem-build/lmp -log none 2>&1 | tee "$out/dem_info.txt"
+# DEMC_BG_SCALES: slab-impact specimens generated in the background while the tests run
+for s in ${DEMC_BG_SCALES:-}; do
+  ( cd "$root/examples/slab-impact" && bash make_specimen.sh /tmp/dem-build/dem_specimen "$s" \
+      > "$out/specimen_$s.log" 2>&1; touch "/tmp/dem-specimen-$s.done" ) &
+done
 cd /tmp/dem-build
 ctest -L gpu -V --timeout 1800 2>&1 | tee "$out/ctest_gpu.log" | grep -E "bit-identical|difference|tension|restart|Test +#|tests passed|Skipped|SKIPPED|Failed|Error|error|assert|passed|failed"
 # DEMC_GPU_ONLY=1: the GPU tests only (saves device time)

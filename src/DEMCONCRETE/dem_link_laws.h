@@ -24,8 +24,9 @@ struct InterfaceLinkParams {
 namespace DEMC {
 
   // the laws' classes are the computes' counts
-  static_assert(CNT_INTACT == demc::CLASS_INTACT && CNT_SOFTENING == demc::CLASS_SOFTENING &&
-                    CNT_REMNANT == demc::CLASS_REMNANT,
+  static_assert((int) CNT_INTACT == (int) demc::CLASS_INTACT &&
+                    (int) CNT_SOFTENING == (int) demc::CLASS_SOFTENING &&
+                    (int) CNT_REMNANT == (int) demc::CLASS_REMNANT,
                 "DEMC::LinkCount must number the states as demc::LinkClass");
   static_assert(sizeof(demc::LinkState) == demc::LINK_STATE_SIZE * sizeof(double),
                 "LinkState must be the bond history layout");

@@ -92,7 +92,8 @@ uint64_t pair_key(tagint a, tagint b)
 }    // namespace
 
 VerletDEMGPU::VerletDEMGPU(LAMMPS *lmp, int narg, char **arg) :
-    Verlet(lmp, narg, arg), engine(nullptr), device(-1), deterministic(1), links(nullptr),
+    Verlet(lmp, narg, arg), engine(nullptr), device(-1), deterministic(1), neigh_request(1),
+    use_graph(1), neigh_device(false), device_rebuilt(false), links(nullptr),
     contacts(nullptr), fix_dt(nullptr), fix_special(nullptr), acc_index(-1), sign_index(-1),
     ghosts(false)
 {
@@ -158,8 +159,12 @@ void VerletDEMGPU::init()
     double *ng = (double *) pkg->extract("dem/ngpu", ngpu);
     int dim;
     double *det = (double *) pkg->extract("dem/deterministic", dim);
+    double *nb = (double *) pkg->extract("dem/neigh", dim);
+    double *gr = (double *) pkg->extract("dem/graph", dim);
     ngpu = ng ? (int) *ng : 0;
     if (det) deterministic = (int) *det;
+    if (nb) neigh_request = (int) *nb;
+    if (gr) use_graph = (int) *gr;
   }
   std::string why;
   int visible = gpu_dem::device_count(&why);
@@ -188,8 +193,9 @@ void VerletDEMGPU::init()
     device = want;
     if (comm->me == 0)
       utils::logmesg(lmp, "DEMCONCRETE: time steps on the GPU ({} device{} per node, rank 0 on "
-                     "device {}: {}), {} accumulation\n", ngpu, ngpu > 1 ? "s" : "", device,
-                     engine->device_name(), deterministic ? "deterministic" : "atomic");
+                     "device {}: {}), {} accumulation, CUDA graphs {}\n", ngpu, ngpu > 1 ? "s" : "", device,
+                     engine->device_name(), deterministic ? "deterministic" : "atomic",
+                     use_graph ? "on" : "off");
   }
 #endif
 }
@@ -259,6 +265,11 @@ void VerletDEMGPU::configure_engine()
   s.dt_groupbit = fix_dt ? fix_dt->groupbit : 0;
   if (fix_dt) fix_dt->settings(s.safety, s.growth, s.dtmax, s.dtmin);
   s.deterministic = deterministic;
+  // the device finds the contact candidates itself where no ghost DEs are involved
+  neigh_device = neigh_request && contacts && comm->nprocs == 1 && atom->nghost == 0;
+  s.neigh_device = neigh_device ? 1 : 0;
+  s.skin = neighbor->skin;
+  s.use_graph = use_graph;
 
   std::vector<gpu_dem::Op> ops;
   int nve = 0;
@@ -332,14 +343,13 @@ void VerletDEMGPU::upload_all()
   int *dsign = sign_index >= 0 ? atom->ivector[sign_index] : zero_sign.data();
   double **acc = DEMC::atom_acc(lmp, acc_index);
 
-  // contact candidates
-  c_i.clear();
-  c_jj.clear();
-  c_owner_is_a.clear();
-  c_fs.clear();
-  c_touch.clear();
-  std::vector<int> ca, cb, linked;
-  std::unordered_map<uint64_t, int> linked_pairs;
+  // contact candidates: a is the lower atom ID (the CPU law's i), or with contact detection
+  // on the device the lower local index, the list then sorted by (a, b) as the device builds it
+  struct Cand {
+    int a, b, own, touch, linked, i, jj;
+    double fs[3];
+  };
+  std::vector<Cand> cands;
   if (contacts) {
     NeighList *list = contacts->list;
     FixNeighHistory *fh = contacts->history_fix();
@@ -349,23 +359,47 @@ void VerletDEMGPU::upload_all()
       const int *jlist = list->firstneigh[i];
       for (int jj = 0; jj < list->numneigh[i]; jj++) {
         int j = jlist[jj];
-        const int lk = special_lj[(j >> SBBITS) & 3] == 0.0;
+        Cand c;
+        c.linked = special_lj[(j >> SBBITS) & 3] == 0.0;
         j &= NEIGHMASK;
-        const bool swap = tag[j] < tag[i];
+        const bool swap = neigh_device ? j < i : tag[j] < tag[i];
         const double sg = swap ? -1.0 : 1.0;
         const double *h = &fh->firstvalue[i][3 * jj];
-        if (lk) linked_pairs[pair_key(tag[i], tag[j])] = (int) ca.size();
-        ca.push_back(swap ? j : i);
-        cb.push_back(swap ? i : j);
-        c_owner_is_a.push_back(swap ? 0 : 1);
-        for (int k = 0; k < 3; k++) c_fs.push_back(sg * h[k]);
-        c_touch.push_back(fh->firstflag[i][jj]);
-        linked.push_back(lk);
-        c_i.push_back(i);
-        c_jj.push_back(jj);
+        c.a = swap ? j : i;
+        c.b = swap ? i : j;
+        c.own = swap ? 0 : 1;
+        for (int k = 0; k < 3; k++) c.fs[k] = sg * h[k];
+        c.touch = fh->firstflag[i][jj];
+        c.i = i;
+        c.jj = jj;
+        cands.push_back(c);
       }
     }
   }
+  if (neigh_device)
+    std::sort(cands.begin(), cands.end(),
+              [](const Cand &x, const Cand &y) { return x.a < y.a || (x.a == y.a && x.b < y.b); });
+  const std::size_t ncand = cands.size();
+  std::vector<int> ca(ncand), cb(ncand), linked(ncand);
+  c_i.resize(ncand);
+  c_jj.resize(ncand);
+  c_owner_is_a.resize(ncand);
+  c_fs.resize(3 * ncand);
+  c_touch.resize(ncand);
+  std::unordered_map<uint64_t, int> linked_pairs;
+  for (std::size_t c = 0; c < ncand; c++) {
+    const Cand &q = cands[c];
+    ca[c] = q.a;
+    cb[c] = q.b;
+    linked[c] = q.linked;
+    c_i[c] = q.i;
+    c_jj[c] = q.jj;
+    c_owner_is_a[c] = q.own;
+    for (int k = 0; k < 3; k++) c_fs[3 * c + k] = q.fs[k];
+    c_touch[c] = q.touch;
+    if (q.linked) linked_pairs[pair_key(tag[q.a], tag[q.b])] = (int) c;
+  }
+  device_rebuilt = false;
 
   // links
   const int nb = links ? neighbor->nbondlist : 0;
@@ -417,11 +451,13 @@ void VerletDEMGPU::sync_host()
                            nlocal ? acc[0] : nullptr, dsign);
     if (links && neighbor->nbondlist)
       engine->download_link_history(links->history_rows()[0], links->history_size());
-    if (contacts) engine->download_contacts(c_fs.data(), c_touch.data());
+    if (contacts && !device_rebuilt) engine->download_contacts(c_fs.data(), c_touch.data());
   } catch (std::exception &e) {
     error->one(FLERR, "Run style verlet/gpu: {}", e.what());
   }
-  if (contacts) {
+  // the host's contact history, while the device list is still the host's (after a rebuild
+  // on the device, reneighbor() hands it over)
+  if (contacts && !device_rebuilt) {
     FixNeighHistory *fh = contacts->history_fix();
     for (std::size_t c = 0; c < c_i.size(); c++) {
       const double sg = c_owner_is_a[c] ? 1.0 : -1.0;
@@ -507,42 +543,71 @@ void VerletDEMGPU::to_device()
     utils::logmesg(lmp, "DEMCONCRETE: device memory {:.1f} MB on rank 0 ({:.0f} bytes per DE, {} links, {} contact candidates)\n",
                    engine->memory_bytes() / 1.0e6, engine->memory_bytes() / std::max(1.0, (double) atom->nlocal),
                    neighbor->nbondlist, c_i.size());
+  if (comm->me == 0)
+    utils::logmesg(lmp, "DEMCONCRETE: contact detection {}\n",
+                   neigh_device ? "on the device"
+                   : neigh_request && contacts ? "on the host (ghost DEs: several ranks or periodic boundaries)"
+                                               : "on the host");
   try {
-    engine->set_dt(update->dt);
+    engine->set_clock(update->dt, update->atime, update->atimestep, update->ntimestep);
   } catch (std::exception &e) {
     error->one(FLERR, "Run style verlet/gpu: {}", e.what());
   }
 }
 
-// the step size the device chose for the next step: the bookkeeping of fix dem/timestep
-void VerletDEMGPU::apply_dt(double dt)
+// LAMMPS's clock as the device advanced it (adaptive step): the bookkeeping of fix
+// dem/timestep's change_dt, whose Update::update_time the device did at each change
+void VerletDEMGPU::apply_clock(const gpu_dem::StepStatus &st)
 {
-  FixDEMTimestep::change_dt(lmp, dt);
+  if (st.ntimestep != update->ntimestep)
+    error->one(FLERR, "Run style verlet/gpu: the device is at step {} and LAMMPS at step {}",
+               st.ntimestep, update->ntimestep);
+  update->atime = st.atime;
+  update->atimestep = st.atimestep;
+  if (st.dt == update->dt) return;
+  update->dt = st.dt;
+  update->dt_default = 0;
+  if (force->pair) force->pair->reset_dt();
+  for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
+  output->reset_dt();
 }
 
-// Neighbor::decide() with the distance check done on the device
-bool VerletDEMGPU::decide_reneighbor(int device_flag)
+// Neighbor::decide(), first part: a fix or a restart file asks for re-neighbouring now
+bool VerletDEMGPU::forced_reneighbor()
 {
-  if (neighbor->*NeighborPeek::p_must_check()) {
-    const bigint n = update->ntimestep;
-    if (neighbor->*NeighborPeek::p_restart_check() && n == output->next_restart) return true;
-    for (auto &ifix : neighbor->*NeighborPeek::fixes())
-      if (n == ifix->next_reneighbor) return true;
-  }
-  neighbor->ago++;
-  if (neighbor->ago >= neighbor->delay && neighbor->ago % neighbor->every == 0) {
-    if (neighbor->build_once) return false;
-    if (neighbor->dist_check == 0) return true;
-    int all;
-    MPI_Allreduce(&device_flag, &all, 1, MPI_INT, MPI_MAX, world);
-    return all != 0;
-  }
+  if (!(neighbor->*NeighborPeek::p_must_check())) return false;
+  const bigint n = update->ntimestep;
+  if (neighbor->*NeighborPeek::p_restart_check() && n == output->next_restart) return true;
+  for (auto &ifix : neighbor->*NeighborPeek::fixes())
+    if (n == ifix->next_reneighbor) return true;
   return false;
 }
 
-// the re-neighbouring of Verlet::run, on the host
+// Neighbor::decide(), second part: a check of the displacements is due (every / delay)
+bool VerletDEMGPU::check_due()
+{
+  neighbor->ago++;
+  return neighbor->ago >= neighbor->delay && neighbor->ago % neighbor->every == 0 &&
+      !neighbor->build_once;
+}
+
+// the re-neighbouring of Verlet::run, on the host; after contact detection on the device, the
+// device's contact history goes into the new neighbour list
 void VerletDEMGPU::reneighbor()
 {
+  std::vector<int> a, b, touch;
+  std::vector<double> fs;
+  const bool handover = device_rebuilt && contacts;
+  if (handover) {
+    try {
+      engine->download_contact_list(a, b, fs, touch);
+    } catch (std::exception &e) {
+      error->one(FLERR, "Run style verlet/gpu: {}", e.what());
+    }
+    // local indices change below: the pairs by atom IDs
+    for (auto &k : a) k = (int) atom->tag[k];
+    for (auto &k : b) k = (int) atom->tag[k];
+  }
   const int sortflag = atom->sortfreq > 0;
   sync_host();
   if (modify->n_pre_exchange) modify->pre_exchange();
@@ -558,7 +623,63 @@ void VerletDEMGPU::reneighbor()
   if (modify->n_pre_neighbor) modify->pre_neighbor();
   neighbor->build(1);
   if (modify->n_post_neighbor) modify->post_neighbor();
+  if (handover) write_contact_history(a, b, fs, touch);
   upload_all();
+}
+
+// the device's contacts (pairs by atom ID, history in a -> b orientation) into fix
+// NEIGH_HISTORY's per-neighbour arrays of the new host list; pairs it does not hold are cleared
+void VerletDEMGPU::write_contact_history(const std::vector<int> &a, const std::vector<int> &b,
+                                         const std::vector<double> &fs,
+                                         const std::vector<int> &touch)
+{
+  std::unordered_map<uint64_t, std::size_t> held;
+  for (std::size_t c = 0; c < a.size(); c++)
+    if (touch[c] || fs[3 * c] != 0.0 || fs[3 * c + 1] != 0.0 || fs[3 * c + 2] != 0.0)
+      held[pair_key(a[c], b[c])] = c;
+  tagint *tag = atom->tag;
+  NeighList *list = contacts->list;
+  FixNeighHistory *fh = contacts->history_fix();
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      double *h = &fh->firstvalue[i][3 * jj];
+      auto it = held.find(pair_key(tag[i], tag[j]));
+      if (it == held.end()) {
+        fh->firstflag[i][jj] = 0;
+        h[0] = h[1] = h[2] = 0.0;
+        continue;
+      }
+      const std::size_t c = it->second;
+      const double sg = a[c] == tag[i] ? 1.0 : -1.0;
+      fh->firstflag[i][jj] = touch[c];
+      for (int k = 0; k < 3; k++) h[k] = sg * fs[3 * c + k];
+    }
+  }
+}
+
+// contact detection on the device, with LAMMPS's neighbour bookkeeping
+void VerletDEMGPU::device_rebuild()
+{
+  int bad = -1, nc = 0;
+  try {
+    nc = engine->rebuild_contacts(bad);
+  } catch (std::exception &e) {
+    error->one(FLERR, "Run style verlet/gpu: {}", e.what());
+  }
+  if (nc == -1)
+    error->one(FLERR, "Run style verlet/gpu: DE {} has more than 64 contact candidates within "
+               "its radius sum plus the neighbor skin {}; use a smaller skin or package gpu neigh no",
+               atom->tag[bad], neighbor->skin);
+  if (nc == -2)
+    error->one(FLERR, "Run style verlet/gpu: DE {} has a non-finite or runaway position",
+               atom->tag[bad]);
+  neighbor->ago = 0;
+  neighbor->ncalls++;
+  neighbor->lastcall = update->ntimestep;
+  device_rebuilt = true;
 }
 
 void VerletDEMGPU::exchange_ghost_kinematics()
@@ -603,6 +724,12 @@ void VerletDEMGPU::check_status(const gpu_dem::StepStatus &st)
   if (st.error == 2)
     error->all(FLERR, "Fix dem/timestep: the stable time step fell below min (set by DE {})",
                atom->tag[st.error_index]);
+  if (st.error == 3)
+    error->one(FLERR, "Run style verlet/gpu: DE {} has more than 64 contact candidates",
+               atom->tag[st.error_index]);
+  if (st.error == 4)
+    error->one(FLERR, "Run style verlet/gpu: DE {} has a non-finite or runaway position",
+               atom->tag[st.error_index]);
 }
 
 // what the host must see at the end of step n: the whole state (output, host end_of_step
@@ -618,94 +745,124 @@ int VerletDEMGPU::sync_step(bigint n)
 
 void VerletDEMGPU::run(int n)
 {
+  // the host reads the device's status only where it must decide something: a displacement
+  // check (neigh_modify every/delay), a forced re-neighbouring, a synchronised step; the other
+  // steps are queued on the device back to back
+  const bool clock_every_step = output->any_time_dumps != 0;    // output->next depends on dt
   bool started = false;    // the first half of the coming step is already on the device
-  for (int i = 0; i < n; i++) {
-    if (timer->check_timeout(i)) {
-      update->nsteps = i;
-      break;
-    }
+  int i = 0;
+  if (n > 0 && timer->check_timeout(0)) {
+    update->nsteps = 0;
+    return;
+  }
+  while (i < n) {
     gpu_dem::StepStatus st{};
     try {
       timer->stamp();
       if (!started) engine->begin_step();
-      st = engine->status();
-      timer->stamp(Timer::PAIR);
-    } catch (std::exception &e) {
-      error->one(FLERR, "Run style verlet/gpu: {}", e.what());
-    }
-    check_status(st);
-    apply_dt(st.dt);
+      started = false;
+      const bigint ntimestep = ++update->ntimestep;
+      ev_set(ntimestep);
 
-    const bigint ntimestep = ++update->ntimestep;
-    ev_set(ntimestep);
-    int sync = SYNC_FULL;
-
-    try {
-      if (decide_reneighbor(st.reneighbor)) {
+      const bool forced = forced_reneighbor();
+      const bool due = !forced && check_due();
+      bool host_build = forced, device_build = false;
+      if (forced || due || clock_every_step) {
+        st = engine->status();
+        timer->stamp(Timer::PAIR);
+        check_status(st);
+        apply_clock(st);
+        if (due) {
+          int flag = neighbor->dist_check == 0 ? 1 : st.reneighbor, all = 0;
+          MPI_Allreduce(&flag, &all, 1, MPI_INT, MPI_MAX, world);
+          if (all) (neigh_device ? device_build : host_build) = true;
+        }
+      }
+      if (host_build) {
         timer->stamp();
         reneighbor();
+        timer->stamp(Timer::NEIGH);
+      } else if (device_build) {
+        timer->stamp();
+        device_rebuild();
         timer->stamp(Timer::NEIGH);
       } else if (ghosts) {
         timer->stamp();
         exchange_ghost_kinematics();
         timer->stamp(Timer::COMM);
       }
-      const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+
       timer->stamp();
-      engine->compute_forces(time);
-      if (ghosts) reverse_ghost_forces();
-      engine->finish_step();
-      sync = sync_step(ntimestep);
-      if (sync == SYNC_NONE && i + 1 < n) {
+      if (ghosts) {
+        engine->compute_forces();
+        reverse_ghost_forces();
+        engine->finish_step();
+      } else {
+        engine->forces_and_finish();
+      }
+      int sync = sync_step(ntimestep);
+      i++;
+      const bool stop = i < n && timer->check_timeout(i);
+      if (stop) {
+        update->nsteps = i;
+        sync = SYNC_FULL;
+      }
+      if (sync == SYNC_NONE && i < n) {
         engine->begin_step();
         started = true;
         timer->stamp(Timer::PAIR);
         continue;
       }
-      started = false;
       st = engine->status();
       timer->stamp(Timer::PAIR);
-    } catch (std::exception &e) {
-      error->one(FLERR, "Run style verlet/gpu: {}", e.what());
-    }
-    check_status(st);
+      check_status(st);
+      apply_clock(st);
 
-    if (sync == SYNC_EVENTS) {
-      // a breaks/local record is due: the events are enough
+      if (sync == SYNC_EVENTS) {
+        // a breaks/local record is due: the events are enough
+        timer->stamp();
+        process_events();
+        for (auto &h : host_fixes)
+          if (h.store_local && ntimestep % h.period == 0) h.fix->post_force(vflag);
+        timer->stamp(Timer::MODIFY);
+        continue;
+      }
+
+      // a synchronised step: the host sees the end of the step as on the CPU; where the
+      // contact history is needed on the host (energies or virial tallied, end of the run) and
+      // the device has its own candidates, a re-neighbouring hands them over
       timer->stamp();
-      process_events();
-      apply_dt(st.dt);
-      for (auto &h : host_fixes)
-        if (h.store_local && ntimestep % h.period == 0) h.fix->post_force(vflag);
+      if (device_rebuilt && (eflag || vflag || ntimestep == update->laststep || stop)) {
+        reneighbor();
+        timer->stamp(Timer::NEIGH);
+      } else {
+        sync_host();
+      }
+      diagnostic_pass();
+      if (fix_dt) {
+        double tc = st.tc, all;
+        tagint who = st.tc_index >= 0 ? atom->tag[st.tc_index] : 0, whoall;
+        MPI_Allreduce(&tc, &all, 1, MPI_DOUBLE, MPI_MIN, world);
+        if (tc != all) who = 0;
+        MPI_Allreduce(&who, &whoall, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+        fix_dt->set_critical(all, whoall);
+      }
+      for (auto &h : host_fixes) {
+        if (ntimestep % h.period) continue;
+        if (h.store_local)
+          h.fix->post_force(vflag);
+        else
+          h.fix->end_of_step();
+      }
       timer->stamp(Timer::MODIFY);
-      continue;
-    }
-
-    // a synchronised step: the host sees the end of the step as on the CPU
-    timer->stamp();
-    sync_host();
-    diagnostic_pass();
-    if (fix_dt) {
-      double tc = st.tc, all;
-      tagint who = st.tc_index >= 0 ? atom->tag[st.tc_index] : 0, whoall;
-      MPI_Allreduce(&tc, &all, 1, MPI_DOUBLE, MPI_MIN, world);
-      if (tc != all) who = 0;
-      MPI_Allreduce(&who, &whoall, 1, MPI_LMP_TAGINT, MPI_MAX, world);
-      fix_dt->set_critical(all, whoall);
-    }
-    apply_dt(st.dt);
-    for (auto &h : host_fixes) {
-      if (ntimestep % h.period) continue;
-      if (h.store_local)
-        h.fix->post_force(vflag);
-      else
-        h.fix->end_of_step();
-    }
-    timer->stamp(Timer::MODIFY);
-    if (ntimestep == output->next) {
-      timer->stamp();
-      output->write(ntimestep);
-      timer->stamp(Timer::OUTPUT);
+      if (ntimestep == output->next) {
+        timer->stamp();
+        output->write(ntimestep);
+        timer->stamp(Timer::OUTPUT);
+      }
+      if (stop) break;
+    } catch (std::runtime_error &e) {    // the engine's (LAMMPS's own errors pass through)
+      error->one(FLERR, "Run style verlet/gpu: {}", e.what());
     }
   }
 }
@@ -720,8 +877,6 @@ void VerletDEMGPU::diagnostic_pass() {}
 void VerletDEMGPU::setup(int flag) { Verlet::setup(flag); }
 void VerletDEMGPU::setup_minimal(int flag) { Verlet::setup_minimal(flag); }
 void VerletDEMGPU::to_device() {}
-void VerletDEMGPU::apply_dt(double) {}
-bool VerletDEMGPU::decide_reneighbor(int) { return false; }
 void VerletDEMGPU::reneighbor() {}
 void VerletDEMGPU::exchange_ghost_kinematics() {}
 void VerletDEMGPU::reverse_ghost_forces() {}

@@ -23,9 +23,11 @@ struct StepStatus;
 namespace LAMMPS_NS {
 
 // The whole DEM time step on a CUDA device (lib/gpu_dem): picked by the gpu suffix (-sf gpu)
-// or by run_style verlet/gpu. The host is synchronised only to re-neighbour, for MPI ghost
-// exchange, and on the steps where output or a host fix needs the state; the physics is that
-// of the CPU styles (the same law functions, the same order of operations).
+// or by run_style verlet/gpu. The host is synchronised only on the steps where output or a host
+// fix needs the state, for MPI ghost exchange, and to re-neighbour; on one rank without ghosts
+// the contact candidates are found on the device (package gpu neigh yes), so the device runs
+// between outputs without the host. The physics is that of the CPU styles (the same law
+// functions; with neigh no and deterministic yes, the same order of operations and bits).
 class VerletDEMGPU : public Verlet {
  public:
   VerletDEMGPU(class LAMMPS *, int, char **);
@@ -47,6 +49,10 @@ class VerletDEMGPU : public Verlet {
   gpu_dem::Engine *engine;    // only in builds with CUDA
   int device;
   int deterministic;
+  int neigh_request;     // package gpu neigh yes|no
+  int use_graph;         // package gpu graph yes|no
+  bool neigh_device;     // contact detection on the device in this run
+  bool device_rebuilt;   // the device rebuilt its candidates since the last upload
   class BondDEMLink *links;
   class PairDEMContact *contacts;
   class FixDEMTimestep *fix_dt;
@@ -68,9 +74,13 @@ class VerletDEMGPU : public Verlet {
   void sync_host();
   void process_events();
   void diagnostic_pass();
-  bool decide_reneighbor(int device_flag);
+  bool forced_reneighbor();
+  bool check_due();
   void reneighbor();
-  void apply_dt(double dt);
+  void device_rebuild();
+  void write_contact_history(const std::vector<int> &a, const std::vector<int> &b,
+                             const std::vector<double> &fs, const std::vector<int> &touch);
+  void apply_clock(const gpu_dem::StepStatus &st);
   void check_status(const gpu_dem::StepStatus &st);
   int sync_step(bigint n);
   void exchange_ghost_kinematics();

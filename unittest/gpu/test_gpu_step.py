@@ -9,6 +9,11 @@ slab-impact scene (examples/slab-impact specimen, 14,200 DEs, 56,000 links):
   the atomics variant stays within the same tolerances;
 - a restart written by a GPU run continues on the CPU and vice versa exactly as a CPU-written
   restart continues on the CPU.
+Each test runs with the contact candidates from the host's neighbour list (package gpu neigh no:
+the CPU's order of operations, bit-identical in practice) and found on the device (neigh yes,
+the default: the same physics, sums in another order, so the tolerances above apply as such;
+there the elastic case rebuilds the candidates every 20 steps, so the contact history is
+carried over 50 times).
 Skipped (reported SKIPPED_NO_CUDA_DEVICE) without a CUDA device."""
 import os
 import subprocess
@@ -46,10 +51,13 @@ def specimen():
             os.path.join(case, "cache", f"impactor_{SCALE}.data"))
 
 
-def scene(specimen, gpu, v0, extra=(), det=True, variables=()):
+NEIGH = ("no", "yes")
+
+
+def scene(specimen, gpu, v0, extra=(), det=True, variables=(), neigh="yes"):
     args = ["-log", "none", "-screen", "none", "-nocite"]
     if gpu:
-        args += ["-sf", "gpu", "-pk", "gpu", "1", "deterministic", "yes" if det else "no"]
+        args += ["-sf", "gpu", "-pk", "gpu", "1", "deterministic", "yes" if det else "no", "neigh", neigh]
     L = lammps(cmdargs=args)
     for k, v in (("slab", specimen[0]), ("impactor", specimen[1]), ("v0", v0), ("scale", SCALE)) + tuple(variables):
         L.command(f"variable {k} string {v}")
@@ -74,11 +82,15 @@ def counts(L):
             "vz": L.extract_variable("vz"), "dt": L.extract_global("dt"), "time": L.extract_global("atime")}
 
 
-def test_elastic_forces_and_positions(specimen):
+@pytest.mark.parametrize("neigh", NEIGH)
+def test_elastic_forces_and_positions(specimen, neigh):
     # the impactor pressed 6 mm into the slab's top DEs through soft contacts: contacts act,
     # no link breaks
     soft = (("gap", -0.006), ("Eimp", 33.6e6))
-    cpu, gpu = scene(specimen, False, 0.5, variables=soft), scene(specimen, True, 0.5, variables=soft)
+    # with device detection: a rebuild every 20 steps (and the same on the CPU)
+    extra = ("neigh_modify delay 0 every 20 check no",) if neigh == "yes" else ()
+    cpu = scene(specimen, False, 0.5, variables=soft, extra=extra)
+    gpu = scene(specimen, True, 0.5, variables=soft, extra=extra, neigh=neigh)
     for L in (cpu, gpu):
         L.command("run 1")
     a, b = state(cpu), state(gpu)
@@ -86,7 +98,7 @@ def test_elastic_forces_and_positions(specimen):
     tmax = np.abs(a["torque"]).max()
     df = np.abs(a["f"] - b["f"]).max() / fmax
     dtq = np.abs(a["torque"] - b["torque"]).max() / tmax
-    print(f"step 1: force difference {df:.3g}, torque difference {dtq:.3g} (of the largest)")
+    print(f"neigh {neigh} step 1: force difference {df:.3g}, torque difference {dtq:.3g} (of the largest)")
     assert df < 1e-12 and dtq < 1e-12
     for L in (cpu, gpu):
         L.command("run 999")
@@ -95,7 +107,7 @@ def test_elastic_forces_and_positions(specimen):
     dx = np.abs(a["x"] - b["x"]).max() / span
     ident = int((a["x"] == b["x"]).all(axis=1).sum())
     c = counts(cpu)
-    print(f"step 1000: position difference {dx:.3g} relative; {ident}/{len(a['x'])} DEs bit-identical; "
+    print(f"neigh {neigh} step 1000: position difference {dx:.3g} relative; {ident}/{len(a['x'])} DEs bit-identical; "
           f"impactor velocity CPU {c['vz']:.9g} GPU {counts(gpu)['vz']:.9g} m/s (0.5 at the start); "
           f"contacts {c['contacts']:.0f}, links broken {c['tension'] + c['shear']:.0f}")
     assert c["contacts"] >= 1 and c["vz"] > -0.49, "the contacts did not act"
@@ -105,8 +117,8 @@ def test_elastic_forces_and_positions(specimen):
     gpu.close()
 
 
-def _impact(specimen, gpu, det=True):
-    L = scene(specimen, gpu, 20.0, det=det)
+def _impact(specimen, gpu, det=True, neigh="yes"):
+    L = scene(specimen, gpu, 20.0, det=det, neigh=neigh)
     L.command(f"run {IMPACT_STEPS}")
     c = counts(L)
     x = per_atom(L, "x")
@@ -114,13 +126,19 @@ def _impact(specimen, gpu, det=True):
     return c, x
 
 
-def test_impact_breakage_and_determinism(specimen):
-    c_cpu, x_cpu = _impact(specimen, False)
-    c_g1, x_g1 = _impact(specimen, True)
-    c_g2, x_g2 = _impact(specimen, True)
-    c_at, x_at = _impact(specimen, True, det=False)
+@pytest.fixture(scope="module")
+def cpu_impact(specimen):
+    return _impact(specimen, False)
+
+
+@pytest.mark.parametrize("neigh", NEIGH)
+def test_impact_breakage_and_determinism(specimen, cpu_impact, neigh):
+    c_cpu, x_cpu = cpu_impact
+    c_g1, x_g1 = _impact(specimen, True, neigh=neigh)
+    c_g2, x_g2 = _impact(specimen, True, neigh=neigh)
+    c_at, x_at = _impact(specimen, True, det=False, neigh=neigh)
     for name, c in (("cpu", c_cpu), ("gpu", c_g1), ("gpu again", c_g2), ("gpu atomics", c_at)):
-        print(f"{name:12s} tension {c['tension']:.0f} shear {c['shear']:.0f} contacts {c['contacts']:.0f} "
+        print(f"neigh {neigh} {name:12s} tension {c['tension']:.0f} shear {c['shear']:.0f} contacts {c['contacts']:.0f} "
               f"vz {c['vz']:.9g} time {c['time']:.9g}")
     assert c_cpu["tension"] > 50 and c_cpu["shear"] > 5
     for c in (c_g1, c_at):
@@ -128,10 +146,11 @@ def test_impact_breakage_and_determinism(specimen):
             assert abs(c[mode] - c_cpu[mode]) <= 0.005 * c_cpu[mode], mode
         assert abs(c["vz"] - c_cpu["vz"]) <= 0.005 * abs(c_cpu["vz"])
     assert (x_g1 == x_g2).all() and c_g1 == c_g2, "two deterministic GPU runs differ"
-    # the computes' counts and energies (device reductions on output steps)
-    assert c_g1["intact"] == c_cpu["intact"] and c_g1["contacts"] == c_cpu["contacts"]
-    for e in ("e_links", "e_contacts"):
-        assert abs(c_g1[e] - c_cpu[e]) <= 1e-9 * abs(c_cpu[e]), e
+    # the computes' counts and energies (device reductions on output steps): the CPU's order
+    # gives the CPU's values; another order of the sums lets the breakage differ slightly
+    tol = 1e-9 if neigh == "no" else 0.005
+    for q in ("intact", "contacts", "e_links", "e_contacts"):
+        assert abs(c_g1[q] - c_cpu[q]) <= tol * abs(c_cpu[q]), q
     print(f"GPU vs CPU: {int((x_g1 == x_cpu).all(axis=1).sum())}/{len(x_cpu)} DEs bit-identical")
 
 
@@ -144,12 +163,13 @@ RESTARTED = ("comm_modify vel yes cutoff $(0.014*2*1.35*1.6)", "group impactor t
              "fix dt all dem/timestep", "compute links all dem/links", "variable vz equal vcm(impactor,z)")
 
 
-def _restarted(specimen, tmp_path, first, second):
-    A = scene(specimen, first, 20.0)
+def _restarted(specimen, tmp_path, first, second, neigh="no"):
+    A = scene(specimen, first, 20.0, neigh=neigh)
     A.command("run 300")
     A.command(f"write_restart {tmp_path}/r{int(first)}{int(second)}.restart")
     A.close()
-    args = ["-log", "none", "-screen", "none", "-nocite"] + (["-sf", "gpu", "-pk", "gpu", "1"] if second else [])
+    args = ["-log", "none", "-screen", "none", "-nocite"] + (
+        ["-sf", "gpu", "-pk", "gpu", "1", "neigh", neigh] if second else [])
     B = lammps(cmdargs=args)
     B.command(f"read_restart {tmp_path}/r{int(first)}{int(second)}.restart")
     for c in RESTARTED:
@@ -160,16 +180,19 @@ def _restarted(specimen, tmp_path, first, second):
     return c, x
 
 
-def test_restart_across_devices(specimen, tmp_path):
+@pytest.mark.parametrize("neigh", NEIGH)
+def test_restart_across_devices(specimen, tmp_path, neigh):
     """GPU-written restarts continue on the CPU and CPU-written ones on the GPU as a CPU-written
-    restart continues on the CPU (the reference: same restart, same commands)."""
+    restart continues on the CPU (the reference: same restart, same commands). With device
+    detection the contact history written is the one the device handed back at the run's end."""
     ref_c, ref_x = _restarted(specimen, tmp_path, False, False)
     for first, second in ((True, False), (False, True), (True, True)):
-        c, x = _restarted(specimen, tmp_path, first, second)
+        c, x = _restarted(specimen, tmp_path, first, second, neigh)
         d = np.abs(x - ref_x).max()
-        print(f"restart {'GPU' if first else 'CPU'} -> {'GPU' if second else 'CPU'}: tension {c['tension']:.0f} "
+        print(f"neigh {neigh} restart {'GPU' if first else 'CPU'} -> {'GPU' if second else 'CPU'}: tension {c['tension']:.0f} "
               f"shear {c['shear']:.0f} (CPU -> CPU {ref_c['tension']:.0f} {ref_c['shear']:.0f}), "
               f"max position difference {d:.3g} m")
         for mode in ("tension", "shear"):
             assert abs(c[mode] - ref_c[mode]) <= 0.005 * max(ref_c[mode], 1.0)
-        assert d < 1e-6
+        # summed in another order the 600 steps of breakage drift apart by rounding only
+        assert d < (1e-6 if neigh == "no" else 1e-4)

@@ -58,10 +58,18 @@ def test_gpu_switch_without_device_is_a_clear_error():
 
 
 def test_package_gpu_bad_keyword():
-    p = _lmp(["-sf", "gpu", "-pk", "gpu", "1", "neigh", "no"])
+    p = _lmp(["-sf", "gpu", "-pk", "gpu", "1", "split", "0.5"])
     out = p.stdout + p.stderr
     assert p.returncode != 0
-    assert ("unknown keyword neigh" in out) or ("built without CUDA" in out), out[-2000:]
+    assert ("unknown keyword split" in out) or ("built without CUDA" in out), out[-2000:]
+
+
+@pytest.mark.parametrize("key", ["deterministic", "neigh", "graph"])
+def test_package_gpu_bad_value(key):
+    p = _lmp(["-sf", "gpu", "-pk", "gpu", "1", key, "maybe"])
+    out = p.stdout + p.stderr
+    assert p.returncode != 0
+    assert (f"{key} must be yes or no, got maybe" in out) or ("built without CUDA" in out), out[-2000:]
 
 
 def _cuda_compiled():

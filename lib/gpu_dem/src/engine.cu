@@ -3,89 +3,16 @@
 // CPU step's bits: the same demc:: law functions, no FMA contraction (--fmad=false), and
 // per-DE sums taken over the interactions in the order LAMMPS's force loops visit them
 // (contacts in neighbour-list order, then links in bond-list order).
-#include "gpu_dem/engine.h"
+#include "engine_impl.cuh"
 
 #include "demc/stiffness.h"
 
-#include <cuda_runtime.h>
-
 #include <cstring>
-#include <stdexcept>
-#include <string>
 
 namespace gpu_dem {
 
 namespace {
-
-  constexpr int NH = demc::ANY_LINK_HISTORY;
-  constexpr int BLOCK = 256;
-
-  void check(cudaError_t err, const char *what)
-  {
-    if (err != cudaSuccess) {
-      cudaGetLastError();
-      throw std::runtime_error(std::string(what) + ": " + cudaGetErrorString(err));
-    }
-  }
-  void check_kernel(const char *name)
-  {
-    check(cudaGetLastError(), (std::string("kernel ") + name).c_str());
-  }
-  int blocks(int n) { return n > 0 ? (n + BLOCK - 1) / BLOCK : 1; }
-
-  // a device array that grows (never shrinks) to the size asked
-  template <class T> struct DevArray {
-    T *p = nullptr;
-    size_t cap = 0;
-    size_t *total = nullptr;
-    void reserve(size_t n, const char *what)
-    {
-      if (n <= cap) return;
-      if (p) cudaFree(p);
-      p = nullptr;
-      if (total) *total -= cap * sizeof(T);
-      size_t want = n + n / 8 + 16;
-      check(cudaMalloc(&p, want * sizeof(T)), what);
-      cap = want;
-      if (total) *total += cap * sizeof(T);
-    }
-    void upload(const T *h, size_t n, const char *what)
-    {
-      reserve(n, what);
-      if (n) check(cudaMemcpy(p, h, n * sizeof(T), cudaMemcpyHostToDevice), what);
-    }
-    void download(T *h, size_t n, const char *what) const
-    {
-      if (n) check(cudaMemcpy(h, p, n * sizeof(T), cudaMemcpyDeviceToHost), what);
-    }
-    ~DevArray()
-    {
-      if (p) cudaFree(p);
-    }
-  };
-
-  struct DevStatus {
-    double dt, tc;
-    int tc_index, reneighbor, error, error_index, nevents;
-  };
-
-  // what a link or a contact gives its two DEs this step (deterministic gather)
-  struct PairOut {
-    demc::vec3 F, Ti, Tj, n;
-    double Kn, Ks, Kr, Ktw, li, lj;
-    double w0, w1, w2;    // links: w_frac w_fric w_plast; contacts: w_fric w_damp -
-    int event;            // links: LinkEvent of the step
-    int active;           // 1: force and stiffness apply
-    int evaluated;        // 1: the law ran (energies are valid)
-  };
-
-  struct Params {
-    Settings s;
-    const Op *ops;
-    int nops;
-    const demc::AnyLinkParams *lp;
-    const demc::ContactParams *cp;
-  };
+  using namespace detail;
 
   __device__ inline demc::PairKin kin_of(const double *x, const double *v, const double *w,
                                          const double *r, int i, int j)
@@ -122,6 +49,7 @@ namespace {
                             DevStatus *st)
   {
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i == 0) st->ntimestep++;    // the step this first half belongs to (++update->ntimestep)
     if (i >= nlocal) return;
     const double dt = *dtp;
     const double dtv = dt;
@@ -168,7 +96,10 @@ namespace {
       skip = dx * dx + dy * dy + dz * dz >= radsum * radsum && !ctouch[c];
     }
     if (skip) {
-      if (!ATOMIC) out[c] = o;
+      if (!ATOMIC) {
+        out[c].evaluated = 0;
+        out[c].active = 0;
+      }
       return;
     }
     demc::ContactState cs{demc::vec3{cfs[3 * c], cfs[3 * c + 1], cfs[3 * c + 2]}};
@@ -236,7 +167,7 @@ namespace {
   }
 
   template <bool ATOMIC>
-  __global__ void k_links(Params P, int nl, int nlocal, const double *dtp, double time,
+  __global__ void k_links(Params P, int nl, int nlocal, const double *dtp,
                           const int *li1, const int *li2, int *ltype, double *hist,
                           const int *lcand, int *clinked, const double *x, const double *v,
                           const double *w, const double *radius, const int *type,
@@ -253,15 +184,20 @@ namespace {
     o.w0 = o.w1 = o.w2 = 0.0;
     const int bt = ltype[l];
     if (bt <= 0) {
-      if (!ATOMIC) out[l] = o;
+      if (!ATOMIC) {
+        out[l].evaluated = 0;
+        out[l].active = 0;
+      }
       return;
     }
     const int i1 = li1[l], i2 = li2[l];
+    // only the rows of this law's state: a concrete link moves 11 of the 16 doubles
+    const int ns = demc::any_link_state_size(P.lp[bt].law);
     double h[NH];
-    for (int k = 0; k < NH; k++) h[k] = hist[(size_t) k * nl + l];
+    for (int k = 0; k < NH; k++) h[k] = k < ns ? hist[(size_t) k * nl + l] : 0.0;
     const demc::PairKin kin = kin_of(x, v, w, radius, i1, i2);
     const demc::AnyLinkResult r = demc::any_link_step(P.lp[bt], kin, h, *dtp, type[i1], type[i2]);
-    for (int k = 0; k < NH; k++) hist[(size_t) k * nl + l] = h[k];
+    for (int k = 0; k < ns; k++) hist[(size_t) k * nl + l] = h[k];
     o.evaluated = 1;
     o.w0 = r.w_frac;
     o.w1 = r.w_fric;
@@ -270,6 +206,8 @@ namespace {
     if (r.event != demc::EV_NONE) {
       const int e = atomicAdd(&st->nevents, 1);
       if (e < evcap) {
+        // the simulated time of this step, as LAMMPS computes it from its clock
+        const double time = st->atime + (double) (st->ntimestep - st->atimestep) * *dtp;
         Event &ev = events[e];
         ev.link = l;
         ev.event = r.event;
@@ -394,10 +332,6 @@ namespace {
 
   // ---------------------------------------------------------------- second half step
 
-  struct MinIdx {
-    double t2;
-    int idx;
-  };
   __device__ inline MinIdx min_of(MinIdx a, MinIdx b)
   {
     if (b.t2 < a.t2 || (b.t2 == a.t2 && b.idx >= 0 && (a.idx < 0 || b.idx < a.idx))) return b;
@@ -509,6 +443,10 @@ namespace {
       st->error_index = m.idx;
       return;
     }
+    if (dt == *dtp) return;
+    // FixDEMTimestep::change_dt -> Update::update_time at the end of this step
+    st->atime += (double) (st->ntimestep - st->atimestep) * *dtp;
+    st->atimestep = st->ntimestep;
     *dtp = dt;
   }
 
@@ -550,76 +488,47 @@ namespace {
 
 // ------------------------------------------------------------------------------------------
 
-struct Engine::Impl {
-  int device = 0;
-  size_t bytes = 0;
-  cudaStream_t stream = nullptr;
-  Settings s{};
-  DevArray<Op> ops;
-  int nops = 0;
-  DevArray<demc::AnyLinkParams> lp;
-  DevArray<demc::ContactParams> cp;
+Engine::Impl::Impl()
+{
+  for (auto *a : {&x, &v, &w, &f, &t, &radius, &rmass, &kt, &kr, &acc, &xhold, &hist, &cfs, &cfs2,
+                  &le_el, &ce_el, &diag})
+    a->total = &bytes;
+  for (auto *a : {&type, &mask, &dsign, &li1, &li2, &ltype, &lcand, &lstart, &lentry, &ca, &cb,
+                  &cown, &ctouch, &clinked, &cstart, &centry, &gidx, &gidx_s, &cellstart, &ccount,
+                  &coff, &ogstart, &cval, &ca2, &cb2, &cown2, &ctouch2, &clinked2})
+    a->total = &bytes;
+  for (auto *a : {&ghash, &ghash_s, &ckey, &ckey_s}) a->total = &bytes;
+  lout.total = cout.total = &bytes;
+  events.total = &bytes;
+  cubtmp.total = &bytes;
+}
 
-  int nlocal = 0, nall = 0;
-  DevArray<double> x, v, w, f, t, radius, rmass, kt, kr, acc, xhold;
-  DevArray<int> type, mask, dsign;
+Engine::Impl::~Impl()
+{
+  if (g_forces) cudaGraphExecDestroy(g_forces);
+  if (g_begin) cudaGraphExecDestroy(g_begin);
+}
 
-  int nl = 0;
-  DevArray<int> li1, li2, ltype, lcand;
-  DevArray<double> hist;
-  DevArray<PairOut> lout;
-  DevArray<int> lstart, lentry;
-  DevArray<double> le_el;
-
-  int nc = 0;
-  DevArray<int> ca, cb, cown, ctouch, clinked;
-  DevArray<double> cfs;
-  DevArray<PairOut> cout;
-  DevArray<int> cstart, centry;
-  DevArray<double> ce_el, diag;
-  std::vector<int> h_ca, h_cb;
-
-  DevArray<MinIdx> blockmin;
-  DevArray<double> dt;
-  DevArray<DevStatus> st;
-  DevStatus *h_st = nullptr;
-  DevArray<Event> events;
-  int evcap = 0;
-
-  Impl()
-  {
-    for (auto *a : {&x, &v, &w, &f, &t, &radius, &rmass, &kt, &kr, &acc, &xhold, &hist, &cfs})
-      a->total = &bytes;
-    for (auto *a : {&type, &mask, &dsign, &li1, &li2, &ltype, &lcand, &lstart, &lentry, &ca,
-                    &cb, &cown, &ctouch, &clinked, &cstart, &centry})
-      a->total = &bytes;
-    lout.total = cout.total = &bytes;
-    le_el.total = ce_el.total = diag.total = &bytes;
-    events.total = &bytes;
+// per-DE entry lists of a pair list, in pair order: (index << 1 | end)
+void Engine::Impl::build_csr(int n, const int *ia, const int *ib, bool both_ghost_ends,
+                             DevArray<int> &start, DevArray<int> &entry, const char *what)
+{
+  std::vector<int> cnt(nall + 1, 0);
+  auto keep = [&](int k) { return both_ghost_ends || k < nlocal; };
+  for (int p = 0; p < n; p++) {
+    if (keep(ia[p])) cnt[ia[p] + 1]++;
+    if (keep(ib[p])) cnt[ib[p] + 1]++;
   }
-
-  Params params() const { return Params{s, ops.p, nops, lp.p, cp.p}; }
-
-  // per-DE entry lists of a pair list, in pair order: (index << 1 | end)
-  void build_csr(int n, const int *ia, const int *ib, bool both_ghost_ends, DevArray<int> &start,
-                 DevArray<int> &entry, const char *what)
-  {
-    std::vector<int> cnt(nall + 1, 0);
-    auto keep = [&](int k) { return both_ghost_ends || k < nlocal; };
-    for (int p = 0; p < n; p++) {
-      if (keep(ia[p])) cnt[ia[p] + 1]++;
-      if (keep(ib[p])) cnt[ib[p] + 1]++;
-    }
-    for (int k = 0; k < nall; k++) cnt[k + 1] += cnt[k];
-    std::vector<int> ent(cnt[nall] > 0 ? cnt[nall] : 1), pos(cnt.begin(), cnt.end() - 1);
-    for (int p = 0; p < n; p++) {
-      if (keep(ia[p])) ent[pos[ia[p]]++] = p << 1;
-      if (keep(ib[p])) ent[pos[ib[p]]++] = (p << 1) | 1;
-    }
-    start.upload(cnt.data(), nall + 1, what);
-    entry.upload(ent.data(), ent.size(), what);
+  for (int k = 0; k < nall; k++) cnt[k + 1] += cnt[k];
+  std::vector<int> ent(cnt[nall] > 0 ? cnt[nall] : 1), pos(cnt.begin(), cnt.end() - 1);
+  for (int p = 0; p < n; p++) {
+    if (keep(ia[p])) ent[pos[ia[p]]++] = p << 1;
+    if (keep(ib[p])) ent[pos[ib[p]]++] = (p << 1) | 1;
   }
-};
+  start.upload(cnt.data(), nall + 1, what);
+  entry.upload(ent.data(), ent.size(), what);
+  generation++;
+}
 
 Engine::Engine(int device) : d(new Impl)
 {
@@ -663,6 +572,7 @@ void Engine::configure(const Settings &s, const std::vector<Op> &ops,
   d->ops.upload(ops.data(), ops.size(), "upload fix operations");
   d->lp.upload(link_types.data(), link_types.size(), "upload link parameters");
   d->cp.upload(contact_table.data(), contact_table.size(), "upload contact parameters");
+  d->generation++;
 }
 
 void Engine::upload_atoms(int nlocal, int nall, const double *x, const double *v,
@@ -690,6 +600,9 @@ void Engine::upload_atoms(int nlocal, int nall, const double *x, const double *v
   d->xhold.upload(x, 3 * (size_t) nlocal, "upload xhold");
   d->blockmin.reserve(blocks(nlocal), "cudaMalloc blockmin");
   check(cudaMemset(&d->st.p->reneighbor, 0, sizeof(int)), "reset re-neighbouring flag");
+  d->rmax = 0.0;
+  for (int i = 0; i < nall; i++) d->rmax = radius[i] > d->rmax ? radius[i] : d->rmax;
+  d->generation++;
 }
 
 void Engine::download_atoms(double *x, double *v, double *omega, double *f, double *torque,
@@ -760,8 +673,10 @@ void Engine::upload_links(int nl, const int *i1, const int *i2, const int *type,
   d->hist.upload(soa.data(), (size_t) NH * nl, "upload link history");
   d->le_el.reserve(nl > 0 ? nl : 1, "cudaMalloc link energies");
   check(cudaMemset(d->le_el.p, 0, (nl > 0 ? nl : 1) * sizeof(double)), "clear link energies");
-  if (d->s.deterministic) {
-    d->lout.reserve(nl > 0 ? nl : 1, "cudaMalloc link results");
+  if (d->s.deterministic) d->lout.reserve(nl > 0 ? nl : 1, "cudaMalloc link results");
+  // per-DE link lists: the deterministic gather's order, and the linked-pair test of the
+  // device contact detection
+  if (d->s.deterministic || d->s.neigh_device) {
     d->build_csr(nl, i1, i2, d->s.newton_bond != 0, d->lstart, d->lentry, "upload link lists");
   } else {
     std::vector<int> z(d->nall + 1, 0);
@@ -769,6 +684,7 @@ void Engine::upload_links(int nl, const int *i1, const int *i2, const int *type,
   }
   d->evcap = nl / 8 + 65536;
   d->events.reserve(d->evcap, "cudaMalloc events");
+  d->generation++;
 }
 
 void Engine::download_link_history(double *hist, int nh)
@@ -800,6 +716,7 @@ void Engine::upload_contacts(int nc, const int *a, const int *b, const int *owne
     std::vector<int> z(d->nall + 1, 0);
     d->cstart.upload(z.data(), z.size(), "upload contact lists");
   }
+  d->generation++;
 }
 
 void Engine::download_contacts(double *fs, int *touch)
@@ -809,24 +726,63 @@ void Engine::download_contacts(double *fs, int *touch)
   d->ctouch.download(touch, d->nc, "download contact history");
 }
 
-void Engine::set_dt(double dt)
+void Engine::set_clock(double dt, double atime, long long atimestep, long long ntimestep)
 {
+  check(cudaStreamSynchronize(d->stream), "synchronise before clock");
   check(cudaMemcpy(d->dt.p, &dt, sizeof(double), cudaMemcpyHostToDevice), "set dt");
-  check(cudaMemcpy(&d->st.p->dt, &dt, sizeof(double), cudaMemcpyHostToDevice), "set dt");
+  DevStatus h;
+  check(cudaMemcpy(&h, d->st.p, sizeof(h), cudaMemcpyDeviceToHost), "set clock");
+  h.dt = dt;
+  h.atime = atime;
+  h.atimestep = atimestep;
+  h.ntimestep = ntimestep;
+  check(cudaMemcpy(d->st.p, &h, sizeof(h), cudaMemcpyHostToDevice), "set clock");
+}
+
+void Engine::Impl::enqueue_begin()
+{
+  check(cudaMemsetAsync(&st.p->reneighbor, 0, sizeof(int), stream), "reset flag");
+  k_initial<<<blocks(nlocal), BLOCK, 0, stream>>>(params(), nlocal, dt.p, x.p, v.p, w.p, f.p,
+                                                  t.p, radius.p, rmass.p, mask.p, xhold.p, st.p);
+  check_kernel("k_initial (initial integrate)");
+}
+
+// a phase of the step: replayed from its CUDA graph (captured again after any change of the
+// arrays or sizes), or enqueued kernel by kernel
+void Engine::Impl::launch(cudaGraphExec_t &g, unsigned &gen, void (Impl::*enqueue)(),
+                          const char *what)
+{
+  if (!s.use_graph) {
+    (this->*enqueue)();
+    return;
+  }
+  if (gen != generation || !g) {
+    if (g) cudaGraphExecDestroy(g);
+    g = nullptr;
+    cudaGraph_t graph;
+    check(cudaStreamBeginCapture(stream, cudaStreamCaptureModeThreadLocal), what);
+    try {
+      (this->*enqueue)();
+    } catch (...) {
+      cudaStreamEndCapture(stream, &graph);
+      throw;
+    }
+    check(cudaStreamEndCapture(stream, &graph), what);
+    check(cudaGraphInstantiate(&g, graph, 0), what);
+    cudaGraphDestroy(graph);
+    gen = generation;
+  }
+  check(cudaGraphLaunch(g, stream), what);
 }
 
 void Engine::begin_step()
 {
-  check(cudaMemsetAsync(&d->st.p->reneighbor, 0, sizeof(int), d->stream), "reset flag");
-  k_initial<<<blocks(d->nlocal), BLOCK, 0, d->stream>>>(
-      d->params(), d->nlocal, d->dt.p, d->x.p, d->v.p, d->w.p, d->f.p, d->t.p, d->radius.p,
-      d->rmass.p, d->mask.p, d->xhold.p, d->st.p);
-  check_kernel("k_initial (initial integrate)");
+  d->launch(d->g_begin, d->gen_begin, &Impl::enqueue_begin, "graph of the first half step");
 }
 
-void Engine::compute_forces(double time)
+void Engine::Impl::enqueue_interactions()
 {
-  Impl &D = *d;
+  Impl &D = *this;
   const Params P = D.params();
   if (D.s.deterministic) {
     k_contacts<false><<<blocks(D.nc), BLOCK, 0, D.stream>>>(
@@ -835,7 +791,7 @@ void Engine::compute_forces(double time)
         nullptr, nullptr, nullptr, nullptr, D.ce_el.p);
     check_kernel("k_contacts (contact law)");
     k_links<false><<<blocks(D.nl), BLOCK, 0, D.stream>>>(
-        P, D.nl, D.nlocal, D.dt.p, time, D.li1.p, D.li2.p, D.ltype.p, D.hist.p, D.lcand.p,
+        P, D.nl, D.nlocal, D.dt.p, D.li1.p, D.li2.p, D.ltype.p, D.hist.p, D.lcand.p,
         D.clinked.p, D.x.p, D.v.p, D.w.p, D.radius.p, D.type.p, D.lout.p, D.events.p, D.evcap,
         D.st.p, nullptr, nullptr, nullptr, nullptr, nullptr, D.le_el.p);
     check_kernel("k_links (link laws)");
@@ -855,15 +811,15 @@ void Engine::compute_forces(double time)
       D.kt.p, D.kr.p, D.acc.p, D.ce_el.p);
   check_kernel("k_contacts (contact law, atomics)");
   k_links<true><<<blocks(D.nl), BLOCK, 0, D.stream>>>(
-      P, D.nl, D.nlocal, D.dt.p, time, D.li1.p, D.li2.p, D.ltype.p, D.hist.p, D.lcand.p,
+      P, D.nl, D.nlocal, D.dt.p, D.li1.p, D.li2.p, D.ltype.p, D.hist.p, D.lcand.p,
       D.clinked.p, D.x.p, D.v.p, D.w.p, D.radius.p, D.type.p, nullptr, D.events.p, D.evcap,
       D.st.p, D.f.p, D.t.p, D.kt.p, D.kr.p, D.acc.p, D.le_el.p);
   check_kernel("k_links (link laws, atomics)");
 }
 
-void Engine::finish_step()
+void Engine::Impl::enqueue_finish()
 {
-  Impl &D = *d;
+  Impl &D = *this;
   const int nb = blocks(D.nlocal);
   k_finish<<<nb, BLOCK, 0, D.stream>>>(D.params(), D.nlocal, D.dt.p, D.v.p, D.w.p, D.f.p, D.t.p,
                                        D.w.p, D.radius.p, D.rmass.p, D.mask.p, D.kt.p, D.kr.p,
@@ -873,6 +829,21 @@ void Engine::finish_step()
     k_new_dt<<<1, BLOCK, 0, D.stream>>>(D.params(), nb, D.blockmin.p, D.dt.p, D.st.p);
     check_kernel("k_new_dt (adaptive time step)");
   }
+}
+
+void Engine::Impl::enqueue_forces()
+{
+  enqueue_interactions();
+  enqueue_finish();
+}
+
+void Engine::compute_forces() { d->enqueue_interactions(); }
+
+void Engine::finish_step() { d->enqueue_finish(); }
+
+void Engine::forces_and_finish()
+{
+  d->launch(d->g_forces, d->gen_forces, &Impl::enqueue_forces, "graph of the force phase");
 }
 
 StepStatus Engine::status()
@@ -891,6 +862,9 @@ StepStatus Engine::status()
   s.error = D.h_st->error;
   s.error_index = D.h_st->error_index;
   s.nevents = D.h_st->nevents;
+  s.atime = D.h_st->atime;
+  s.atimestep = D.h_st->atimestep;
+  s.ntimestep = D.h_st->ntimestep;
   if (s.nevents > D.evcap)
     throw std::runtime_error("more than " + std::to_string(D.evcap) +
                              " link events between two synchronisations (event buffer)");

@@ -16,8 +16,8 @@ FixStyle(GPU,FixDEMPackageGPU);
 
 namespace LAMMPS_NS {
 
-// "package gpu Ngpu [deterministic yes|no]" (also made by -sf gpu / -pk gpu): the settings of
-// run style verlet/gpu, the device-resident DEMCONCRETE step.
+// "package gpu Ngpu [deterministic yes|no] [neigh yes|no] [graph yes|no]" (also made by
+// -sf gpu / -pk gpu): the settings of run style verlet/gpu, the device-resident step.
 class FixDEMPackageGPU : public Fix {
  public:
   FixDEMPackageGPU(class LAMMPS *, int, char **);
@@ -27,6 +27,8 @@ class FixDEMPackageGPU : public Fix {
  private:
   double ngpu;             // devices per node to use (0: all visible)
   double deterministic;    // 1: per-DE gather in CPU order (bit-reproducible), 0: atomics
+  double neigh;            // 1: contact detection on the device (one rank, no ghosts)
+  double graph;            // 1: the step's kernels replayed from CUDA graphs
 };
 
 }    // namespace LAMMPS_NS

@@ -57,6 +57,15 @@ template <class R> DEMC_HD AnyLinkResult any_common(const R &r, double Kr, doubl
   return m;
 }
 
+// how many leading history doubles law reads and writes (the device moves only those)
+DEMC_HD int any_link_state_size(int law)
+{
+  return law == LAW_CONCRETE ? LINK_STATE_SIZE
+      : law == LAW_STEEL     ? STEEL_STATE_SIZE
+      : law == LAW_INTERFACE ? INTERFACE_STATE_SIZE
+                             : 0;
+}
+
 // 1 when the steel DE of an interface pair is the higher-ID one (j)
 DEMC_HD int interface_steel_is_j(int steel_type, int itype, int jtype)
 {

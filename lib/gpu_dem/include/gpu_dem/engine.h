@@ -43,6 +43,9 @@ struct Settings {
   int dt_groupbit;
   double safety, growth, dtmax, dtmin;
   int deterministic;          // 1: per-DE gather in CPU order, 0: atomics
+  int neigh_device;           // 1: contact candidates found on the device (rebuild_contacts)
+  double skin;                // neighbour skin (candidates: distance < Ri + Rj + skin)
+  int use_graph;              // 1: replay the step's kernels from CUDA graphs
 };
 
 struct Event {
@@ -62,6 +65,8 @@ struct StepStatus {
   int error;         // 0 ok, 1 negative/NaN stiffness at DE error_index, 2 dt below min
   int error_index;
   int nevents;       // events waiting (download_events)
+  double atime;      // the clock (Update::atime, atimestep, ntimestep) as the device keeps it
+  long long atimestep, ntimestep;
 };
 
 class Engine {
@@ -103,13 +108,25 @@ class Engine {
                        const double *fs, const int *touch, const int *linked);
   void download_contacts(double *fs, int *touch);
 
-  void set_dt(double dt);
+  // the step size and LAMMPS's clock; the device then advances them itself (adaptive step)
+  void set_clock(double dt, double atime, long long atimestep, long long ntimestep);
   // first half of a step: velocity half-step, positions, re-neighbouring check (asynchronous)
   void begin_step();
-  // interactions of the current positions; time = simulated time (for events)
-  void compute_forces(double time);
+  // interactions of the current positions (asynchronous)
+  void compute_forces();
   // the fixes' forces, second velocity half-step, stiffness sums -> next dt (asynchronous)
   void finish_step();
+  // both, replayed from one CUDA graph when Settings::use_graph
+  void forces_and_finish();
+  // contact candidates of the current positions found on the device (hashed uniform grid,
+  // radix sort, cell table, half search with duplicates removed), the contact history of the
+  // old list carried over; only for nall == nlocal. Returns the candidate count, or -1 with
+  // bad_index set if a DE has more than 64 candidates.
+  int rebuild_contacts(int &bad_index);
+  int contact_builds() const;
+  // the current candidates (after device rebuilds): pairs a < b (local indices), history
+  void download_contact_list(std::vector<int> &a, std::vector<int> &b, std::vector<double> &fs,
+                             std::vector<int> &touch);
   // wait for the device and report
   StepStatus status();
   void download_events(std::vector<Event> &ev);    // and clears them
