@@ -28,7 +28,7 @@ fi
 [ -d /tmp/dem-dev/ompi ] && ! command -v mpicxx >/dev/null && source "$root/tools/mpi_env.sh" /tmp/dem-dev/ompi
 if has large; then
   ( cd $B && DEMC_GPU_TEST_SCALE=${LARGE_SCALE:-0.6} DEMC_GPU_TEST_STEPS=${LARGE_STEPS:-1000} timeout ${LARGE_TIMEOUT:-300} \
-    python3 -m pytest -q -s -p no:cacheprovider "$root/unittest/gpu/test_gpu_step.py" -k "elastic or impact" ) \
+    python3 -m pytest -q -s -p no:cacheprovider "$root/unittest/gpu/test_gpu_step.py" -k "${LARGE_K:-elastic or impact}" ) \
     > "$out/large_scene.log" 2>&1
   stamp "large scene"
   grep -E "neigh|gpu |cpu |atomics|vs CPU|passed|failed|Error" "$out/large_scene.log" | head -30

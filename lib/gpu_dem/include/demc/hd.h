@@ -9,7 +9,7 @@
 #if defined(__CUDACC__)
 #define DEMC_HD __host__ __device__ __forceinline__
 #else
-#define DEMC_HD inline
+#define DEMC_HD inline __attribute__((always_inline))
 #endif
 
 namespace demc {
