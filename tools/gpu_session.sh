@@ -6,6 +6,7 @@
 #   slab   the main job, examples/slab-impact/in.slab, with -sf gpu (SLAB_TIME, default in.slab's)
 #   big    the benchmark at about 2 million DEs (scale 0.19), GPU cases and a few CPU steps
 #   ncu    Nsight Compute on the link, contact and gather kernels (if ncu exists)
+#   harness bench/run_bench.py with its GPU case (HARNESS_SIZES, default 14k; no YADE there)
 # A phase after "tests" reuses its build in /tmp/dem-build (same machine). Logs under $OUT.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -20,7 +21,7 @@ stamp() { echo "[$1: $(( $(date +%s) - t0 )) s]"; }
 has() { case " $phases " in *" $1 "*) return 0 ;; esac; return 1; }
 
 if has tests || [ ! -x $B/lmp ]; then
-  DEMC_GPU_ONLY=${DEMC_GPU_ONLY:-1} bash "$root/tools/gpu_host_test.sh" > "$out/gpu_tests_summary.txt" 2>&1
+  DEMC_GPU_ONLY=${DEMC_GPU_ONLY:-1} timeout ${TESTS_TIMEOUT:-900} bash "$root/tools/gpu_host_test.sh" > "$out/gpu_tests_summary.txt" 2>&1
   stamp "build + gpu tests"
   grep -E "neigh|step 1|restart |gpu |cpu |atomics|vs CPU|bit-identical|tests passed|Failed|rror" "$out/ctest_gpu.log" | head -60
 fi
@@ -75,4 +76,10 @@ if has ncu && command -v ncu >/dev/null; then
       -var scale $s -var gap $(python3 -c "print(0.0002*$s)") ) > "$out/ncu.txt" 2>&1
   stamp ncu
   grep -E "k_[a-z_]+|Memory Throughput|DRAM Throughput|Duration|Compute \(SM\)" "$out/ncu.txt" | head -80
+fi
+if has harness; then
+  timeout ${HARNESS_TIMEOUT:-200} python3 "$root/bench/run_bench.py" --build $B --sizes ${HARNESS_SIZES:-14k} \
+    --cases dem-cpu-1 bpm-1 dem-gpu --no-yade --out "$out/harness" > "$out/harness.log" 2>&1
+  stamp harness
+  grep -E "particle-steps|ours /|GPU /" "$out/harness.log" | head -20
 fi
