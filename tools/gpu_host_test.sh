@@ -42,6 +42,7 @@ for s in ${DEMC_BG_SCALES:-}; do
       > "$out/specimen_$s.log" 2>&1; touch "/tmp/dem-specimen-$s.done" ) &
 done
 cd /tmp/dem-build
+[ "${DEMC_NO_CTEST:-0}" = 1 ] && exit 0    # build only (the caller picks its tests)
 ctest -L gpu -V --timeout 1800 2>&1 | tee "$out/ctest_gpu.log" | grep -E "bit-identical|difference|tension|restart|Test +#|tests passed|Skipped|SKIPPED|Failed|Error|error|assert|passed|failed"
 # DEMC_GPU_ONLY=1: the GPU tests only (saves device time)
 [ "${DEMC_GPU_ONLY:-0}" = 1 ] || ctest -j 8 -L "unit|lammps|python" 2>&1 | tee "$out/ctest_cpu.log" | tail -12

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # One GPU-host session, in phases (PHASES, default "tests bench"):
 #   tests  build (tools/gpu_host_test.sh, DEMC_GPU_ONLY=1: the gpu-labelled ctests at the seed size)
+#   quick  test_gpu_step.py with device contact detection only (after a build with DEMC_NO_CTEST=1)
 #   large  the GPU-vs-CPU comparison on a >= 50,000-DE specimen (LARGE_SCALE, default 0.6)
 #   bench  the GPU step benchmark (bench/gpu_step_bench.py; BENCH_SCALES, BENCH_CPU, BENCH_GPU)
 #   slab   the main job, examples/slab-impact/in.slab, with -sf gpu (SLAB_TIME, default in.slab's)
@@ -27,6 +28,13 @@ if has tests || [ ! -x $B/lmp ]; then
 fi
 # the Open MPI brought along (gpu_host_test.sh) for the phases below
 [ -d /tmp/dem-dev/ompi ] && ! command -v mpicxx >/dev/null && source "$root/tools/mpi_env.sh" /tmp/dem-dev/ompi
+if has quick; then
+  # the step tests with contact detection on the device only (QUICK_K), at the seed size
+  ( cd $B && timeout ${QUICK_TIMEOUT:-200} python3 -m pytest -q -s -p no:cacheprovider \
+      "$root/unittest/gpu/test_gpu_step.py" -k "${QUICK_K:-yes}" ) > "$out/quick.log" 2>&1
+  stamp quick
+  grep -E "neigh|gpu |cpu |atomics|passed|failed|Error|assert" "$out/quick.log" | head -40
+fi
 if has large; then
   ( cd $B && DEMC_GPU_TEST_SCALE=${LARGE_SCALE:-0.6} DEMC_GPU_TEST_STEPS=${LARGE_STEPS:-1000} timeout ${LARGE_TIMEOUT:-300} \
     python3 -m pytest -q -s -p no:cacheprovider "$root/unittest/gpu/test_gpu_step.py" -k "${LARGE_K:-elastic or impact}" ) \
