@@ -11,6 +11,29 @@ mkdir -p "$out" /tmp/dem-dev
 tar xJf "$root/.dev/lammps-subset.tar.xz" -C /tmp/dem-dev
 tar xJf "$root/.dev/deps.tar.xz" -C /tmp/dem-dev
 pfx=/tmp/dem-dev/pfx
+# Open MPI refuses root unless told (the lent host runs everything as root)
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+# DEMC_PREBUILT=1: the build made on the development machine (tools/make_gpu_prebuilt.sh) instead
+# of a build here, with the Open MPI it was linked against; then the GPU tests run directly
+if [ "${DEMC_PREBUILT:-0}" = 1 ] && [ -f "$root/.dev/prebuilt.tar.xz" ]; then
+  rm -rf /tmp/dem-build && tar xJf "$root/.dev/prebuilt.tar.xz" -C /tmp && mv /tmp/prebuilt /tmp/dem-build
+  tar xJf "$root/.dev/mpi.tar.xz" -C /tmp/dem-dev && source "$root/tools/mpi_env.sh" /tmp/dem-dev/ompi
+  export LD_LIBRARY_PATH=/tmp/dem-build:/tmp/dem-build/syslib:$LD_LIBRARY_PATH
+  { nvidia-smi -L; echo "prebuilt from commit $(cat /tmp/dem-build/COMMIT) $(wc -l < /tmp/dem-build/DIRTY) files changed"; } 2>&1 | tee "$out/host.txt"
+  echo dem/info | /tmp/dem-build/lmp -log none 2>&1 | tee "$out/dem_info.txt"
+  for s in ${DEMC_BG_SCALES:-}; do
+    ( cd "$root/examples/slab-impact" && bash make_specimen.sh /tmp/dem-build/dem_specimen "$s" \
+        > "$out/specimen_$s.log" 2>&1; touch "/tmp/dem-specimen-$s.done" ) &
+  done
+  [ "${DEMC_NO_CTEST:-0}" = 1 ] && exit 0
+  cd /tmp/dem-build
+  export PYTHONPATH=/tmp/dem-build/python:$root/unittest/pyhelpers DEMC_BUILD=/tmp/dem-build \
+    DEMC_EXAMPLES=$root/examples DEMC_MPIEXEC="mpirun -np" OMP_NUM_THREADS=1
+  { for t in unittest/gpu/test_gpu_*; do ./$t; done
+    python3 -m pytest -q -s -p no:cacheprovider "$root/unittest/gpu/test_gpu_step.py" "$root/unittest/gpu/test_gpu_mpi.py"
+  } 2>&1 | tee "$out/ctest_gpu.log" | grep -E "neigh|difference|tension|restart|PASSED|FAILED|passed|failed|skipped|Error|assert"
+  exit 0
+fi
 { nvidia-smi -L; nvcc --version | tail -2; cmake --version | head -1; g++ --version | head -1
   command -v mpirun || echo "no mpirun on this host: serial build"; } 2>&1 | tee "$out/host.txt"
 gen=(); command -v ninja >/dev/null && gen=(-G Ninja)

@@ -8,7 +8,8 @@
 #   big    the benchmark at about 2 million DEs (scale 0.19), GPU cases and a few CPU steps
 #   ncu    Nsight Compute on the link, contact and gather kernels (if ncu exists)
 #   harness bench/run_bench.py with its GPU case (HARNESS_SIZES, default 14k; no YADE there)
-# A phase after "tests" reuses its build in /tmp/dem-build (same machine). Logs under $OUT.
+# A phase after "tests" reuses its build in /tmp/dem-build (same machine). DEMC_PREBUILT=1 with
+# .dev/prebuilt.tar.xz (tools/make_gpu_prebuilt.sh) skips the build. Logs under $OUT.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${OUT:-$root/gpu-host-logs}
@@ -26,8 +27,11 @@ if has tests || [ ! -x $B/lmp ]; then
   stamp "build + gpu tests"
   grep -E "neigh|step 1|restart |gpu |cpu |atomics|vs CPU|bit-identical|tests passed|Failed|rror" "$out/ctest_gpu.log" | head -60
 fi
-# the Open MPI brought along (gpu_host_test.sh) for the phases below
-[ -d /tmp/dem-dev/ompi ] && ! command -v mpicxx >/dev/null && source "$root/tools/mpi_env.sh" /tmp/dem-dev/ompi
+# the Open MPI brought along (gpu_host_test.sh) for the phases below, and a prebuilt's libraries
+[ -d /tmp/dem-dev/ompi ] && { [ "${DEMC_PREBUILT:-0}" = 1 ] || ! command -v mpicxx >/dev/null; } &&
+  source "$root/tools/mpi_env.sh" /tmp/dem-dev/ompi
+[ -d $B/syslib ] && export LD_LIBRARY_PATH=$B:$B/syslib:$LD_LIBRARY_PATH
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 if has quick; then
   # the step tests with contact detection on the device only (QUICK_K), at the seed size
   ( cd $B && timeout ${QUICK_TIMEOUT:-200} python3 -m pytest -q -s -p no:cacheprovider \

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Pack this machine's CUDA build (sm_90, CUDA 13, Debian Open MPI) for the GPU host into
+# .dev/prebuilt.tar.xz, so that a device session runs its tests at once instead of spending
+# minutes of device time on the build: lmp, liblammps, dem_specimen, the GPU gtests, the Python
+# modules, and the two shared libraries the host lacks (Debian's libjpeg.so.62, libpng16).
+# MPI comes from .dev/mpi.tar.xz (tools/make_mpi_bundle.sh: the same Open MPI it was built with).
+#   usage: make_gpu_prebuilt.sh [build-dir]      (default build; must be a CUDA + MPI build)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+b=${1:-$root/build}
+grep -q "DEM_ENABLE_CUDA:BOOL=ON" "$b/CMakeCache.txt" || { echo "$b is not a CUDA build"; exit 1; }
+t=$(mktemp -d)
+p=$t/prebuilt
+mkdir -p "$p/unittest/gpu" "$p/syslib"
+cp -a "$b/lmp" "$b"/liblammps.so* "$b/dem_specimen" "$p/"
+cp -a "$b/python" "$p/"
+cp "$b"/unittest/gpu/test_gpu_* "$p/unittest/gpu/" 2>/dev/null || true
+for l in libjpeg.so.62 libpng16.so.16; do cp -L "/lib/x86_64-linux-gnu/$l" "$p/syslib/"; done
+git -C "$root" rev-parse HEAD > "$p/COMMIT"
+git -C "$root" status --short --untracked-files=no -- src lib unittest > "$p/DIRTY" || true
+tar cJf "$root/.dev/prebuilt.tar.xz" -C "$t" prebuilt
+rm -rf "$t"
+ls -la "$root/.dev/prebuilt.tar.xz"
