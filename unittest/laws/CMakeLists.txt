@@ -14,7 +14,8 @@ add_executable(test_laws
   test_macro_micro.cpp
   test_det_math.cpp
   test_steel_link.cpp
-  test_interface_link.cpp)
+  test_interface_link.cpp
+  test_contact_grid.cpp)
 target_include_directories(test_laws PRIVATE ${PROJECT_SOURCE_DIR}/lib/gpu_dem/include
                                              ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(test_laws PRIVATE cxx_std_17)

@@ -1,12 +1,13 @@
 // Contact detection on the device: DEs hashed into a uniform grid of cells no smaller than the
 // largest cut-off (2 Rmax + skin), a stable radix sort by cell, the cell start table, and a
 // search of the 27 neighbouring cells by each DE for partners of higher index (each pair once;
-// hash collisions can show a cell twice, so each DE's partners are sorted and duplicates
-// dropped). The new list is written next to the old one, from which each pair takes over its
+// demc/contact_grid.h, shared with the unit tests). The new list is written next to the old one, from which each pair takes over its
 // contact history; pairs held by an intact link are kept as candidates flagged linked, so that a
 // link removed later lets its pair touch at the next step, as fix update/special/bonds does on
 // the CPU. Everything is deterministic: the same positions give the same list in the same order.
 #include "engine_impl.cuh"
+
+#include "demc/contact_grid.h"
 
 #include <cub/cub.cuh>
 
@@ -15,23 +16,10 @@ namespace gpu_dem {
 namespace {
   using namespace detail;
 
-  constexpr int MAXC = 64;    // candidates of one DE (a dense packing has about 20)
-
-  __device__ inline unsigned cell_hash(int ix, int iy, int iz, unsigned mask)
-  {
-    return ((unsigned) ix * 73856093u ^ (unsigned) iy * 19349663u ^ (unsigned) iz * 83492791u) &
-        mask;
-  }
-
-  __device__ inline bool cell_of(const double *x, int i, double inv, int c[3])
-  {
-    for (int d = 0; d < 3; d++) {
-      const double q = floor(x[3 * i + d] * inv);
-      if (!(fabs(q) < 1.0e9)) return false;    // NaN, inf or absurdly far
-      c[d] = (int) q;
-    }
-    return true;
-  }
+  constexpr int MAXC = demc::GRID_MAXC;
+  using demc::cell_hash;
+  using demc::cell_of;
+  using Grid = demc::GridView;
 
   __global__ void k_hash(int n, const double *x, double inv, unsigned mask, unsigned *hash,
                          int *idx, DevStatus *st)
@@ -48,16 +36,11 @@ namespace {
     idx[i] = i;
   }
 
-  // start[k] = first position p with keys[p] >= k, k in [0, nkeys]; keys sorted ascending
+  // start table of sorted keys (demc::key_starts_at)
   __global__ void k_key_starts(int m, const unsigned *keys, int nkeys, int *start)
   {
     const int p = blockIdx.x * blockDim.x + threadIdx.x;
-    if (p >= m) return;
-    const int key = (int) keys[p];
-    const int prev = p ? (int) keys[p - 1] : -1;
-    for (int k = prev + 1; k <= key; k++) start[k] = p;
-    if (p == m - 1)
-      for (int k = key + 1; k <= nkeys; k++) start[k] = m;
+    if (p < m) demc::key_starts_at(p, keys, m, nkeys, start);
   }
 
   // the old list's pairs are grouped by their lower index a: its keys are ca
@@ -67,52 +50,6 @@ namespace {
     if (p < m) keys[p] = (unsigned) a[p];
   }
 
-  struct Grid {
-    double inv, skin;
-    unsigned mask;
-    const int *cellstart, *idx_s;
-  };
-
-  // DE i's partners of higher index within Ri + Rj + skin, ascending, without duplicates
-  __device__ inline int partners_of(int i, const Grid &g, const double *x, const double *radius,
-                                    int *list, bool &over)
-  {
-    int c[3];
-    if (!cell_of(x, i, g.inv, c)) return 0;
-    int m = 0;
-    const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2], ri = radius[i];
-    for (int dz = -1; dz <= 1; dz++)
-      for (int dy = -1; dy <= 1; dy++)
-        for (int dx = -1; dx <= 1; dx++) {
-          const unsigned h = cell_hash(c[0] + dx, c[1] + dy, c[2] + dz, g.mask);
-          for (int p = g.cellstart[h]; p < g.cellstart[h + 1]; p++) {
-            const int j = g.idx_s[p];
-            if (j <= i) continue;
-            const double ddx = x[3 * j] - xi, ddy = x[3 * j + 1] - yi, ddz = x[3 * j + 2] - zi;
-            const double rc = ri + radius[j] + g.skin;
-            if (ddx * ddx + ddy * ddy + ddz * ddz >= rc * rc) continue;
-            if (m < MAXC)
-              list[m++] = j;
-            else
-              over = true;
-          }
-        }
-    // insertion sort, then drop the repeats of a cell met twice through a hash collision
-    for (int a = 1; a < m; a++) {
-      const int v = list[a];
-      int b = a - 1;
-      while (b >= 0 && list[b] > v) {
-        list[b + 1] = list[b];
-        b--;
-      }
-      list[b + 1] = v;
-    }
-    int u = 0;
-    for (int a = 0; a < m; a++)
-      if (u == 0 || list[a] != list[u - 1]) list[u++] = list[a];
-    return u;
-  }
-
   __global__ void k_count(int n, Grid g, const double *x, const double *radius, int *count,
                           DevStatus *st)
   {
@@ -120,7 +57,7 @@ namespace {
     if (i >= n) return;
     int list[MAXC];
     bool over = false;
-    count[i] = partners_of(i, g, x, radius, list, over);
+    count[i] = demc::grid_partners(i, g, x, radius, list, over);
     if (over) {
       st->error = 3;
       st->error_index = i;
@@ -144,7 +81,7 @@ namespace {
     if (i >= n) return;
     int list[MAXC];
     bool over = false;
-    const int u = partners_of(i, g, x, radius, list, over);
+    const int u = demc::grid_partners(i, g, x, radius, list, over);
     const int o = off[i];
     int q0 = old.gstart[i];
     const int q1 = old.gstart[i + 1];
