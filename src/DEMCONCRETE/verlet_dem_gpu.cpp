@@ -265,8 +265,20 @@ void VerletDEMGPU::configure_engine()
   s.dt_groupbit = fix_dt ? fix_dt->groupbit : 0;
   if (fix_dt) fix_dt->settings(s.safety, s.growth, s.dtmax, s.dtmin);
   s.deterministic = deterministic;
-  // the device finds the contact candidates itself where no ghost DEs are involved
-  neigh_device = neigh_request && contacts && comm->nprocs == 1 && atom->nghost == 0;
+  // the device finds the contact candidates itself where no ghost DEs are involved and where
+  // LAMMPS's list excludes exactly the linked pairs: neigh_modify exclude, or special_bonds
+  // weights other than lj 0 for 1-2 and non-zero for 1-3 / 1-4, keep the host's lists
+  const double *sp = force->special_lj;
+  neigh_why.clear();
+  if (neigh_request && contacts) {
+    if (comm->nprocs > 1 || atom->nghost > 0)
+      neigh_why = "ghost DEs: several ranks or periodic boundaries";
+    else if (neighbor->exclude)
+      neigh_why = "neigh_modify exclude";
+    else if (sp[1] != 0.0 || sp[2] == 0.0 || sp[3] == 0.0)
+      neigh_why = "special_bonds lj other than 0 for 1-2 and non-zero for 1-3, 1-4";
+  }
+  neigh_device = neigh_request && contacts && neigh_why.empty();
   s.neigh_device = neigh_device ? 1 : 0;
   s.skin = neighbor->skin;
   s.use_graph = use_graph;
@@ -544,10 +556,9 @@ void VerletDEMGPU::to_device()
                    engine->memory_bytes() / 1.0e6, engine->memory_bytes() / std::max(1.0, (double) atom->nlocal),
                    neighbor->nbondlist, c_i.size());
   if (comm->me == 0)
-    utils::logmesg(lmp, "DEMCONCRETE: contact detection {}\n",
-                   neigh_device ? "on the device"
-                   : neigh_request && contacts ? "on the host (ghost DEs: several ranks or periodic boundaries)"
-                                               : "on the host");
+    utils::logmesg(lmp, "DEMCONCRETE: contact detection {}{}{}\n",
+                   neigh_device ? "on the device" : "on the host",
+                   neigh_why.empty() ? "" : " (", neigh_why.empty() ? "" : neigh_why + ")");
   try {
     engine->set_clock(update->dt, update->atime, update->atimestep, update->ntimestep);
   } catch (std::exception &e) {

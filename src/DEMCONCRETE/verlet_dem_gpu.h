@@ -13,6 +13,7 @@ IntegrateStyle(verlet/gpu,VerletDEMGPU);
 
 #include "verlet.h"
 
+#include <string>
 #include <vector>
 
 namespace gpu_dem {
@@ -53,6 +54,7 @@ class VerletDEMGPU : public Verlet {
   int use_graph;         // package gpu graph yes|no
   bool neigh_device;     // contact detection on the device in this run
   bool device_rebuilt;   // the device rebuilt its candidates since the last upload
+  std::string neigh_why; // why contact detection stays on the host despite neigh yes
   class BondDEMLink *links;
   class PairDEMContact *contacts;
   class FixDEMTimestep *fix_dt;
