@@ -236,6 +236,11 @@ void VerletDEMGPU::classify_fixes()
     if (!(mask & per_step)) continue;    // re-neighbouring and passive fixes run on the host
     if ((mask & per_step) == END_OF_STEP && fix->nevery > 0) {
       host_fixes.push_back({fix, fix->nevery, 0});
+      // once per fix: its steps wait for the device and copy the whole state back
+      if (comm->me == 0 && warned_host_fixes.insert(fix->id).second)
+        error->warning(FLERR, "Run style verlet/gpu: fix {} ({}) runs on the host every {} steps; "
+                       "each of those steps copies the DE state back from the device and costs "
+                       "speed", fix->id, fix->style, fix->nevery);
       continue;
     }
     error->all(FLERR,

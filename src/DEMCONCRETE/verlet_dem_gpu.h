@@ -13,6 +13,7 @@ IntegrateStyle(verlet/gpu,VerletDEMGPU);
 
 #include "verlet.h"
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,7 @@ class VerletDEMGPU : public Verlet {
   bool neigh_device;     // contact detection on the device in this run
   bool device_rebuilt;   // the device rebuilt its candidates since the last upload
   std::string neigh_why; // why contact detection stays on the host despite neigh yes
+  std::set<std::string> warned_host_fixes;    // host end_of_step fixes already warned about
   class BondDEMLink *links;
   class PairDEMContact *contacts;
   class FixDEMTimestep *fix_dt;

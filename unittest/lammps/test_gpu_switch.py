@@ -85,6 +85,18 @@ def test_unsupported_fix_is_named():
     assert "cannot run fix v (style viscous)" in out, out[-2000:]
 
 
+def test_host_fix_is_warned_about_once():
+    if not _cuda_compiled():
+        pytest.skip("built without CUDA: -sf gpu stops before the fixes are checked")
+    # two runs: the warning (given before the device is looked for) comes once
+    script = SCRIPT.replace("fix integ all nve/sphere", "fix integ all nve/sphere\nfix p all print 5 \"$(step)\"")
+    if _has_device():
+        script = script.replace("run 10", "run 10\nrun 10")
+    p = _lmp(["-sf", "gpu"], script)
+    out = p.stdout + p.stderr
+    assert out.count("fix p (print) runs on the host every 5 steps") == 1, out[-2000:]
+
+
 def test_slab_example_passes_the_gpu_checks(tmp_path):
     """Every fix and style of examples/slab-impact/in.slab is one the device step runs: with
     -sf gpu the run gets past the style and fix checks (and stops only for want of a device)."""
@@ -102,3 +114,4 @@ def test_slab_example_passes_the_gpu_checks(tmp_path):
         assert p.returncode != 0
         assert ("no CUDA device" in out) or ("built without CUDA" in out), out[-2000:]
         assert "cannot run" not in out and "not supported on the device" not in out
+
