@@ -8,6 +8,7 @@
 
 #include <cuda_runtime.h>
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -46,7 +47,17 @@ namespace detail {
       if (total) *total -= cap * sizeof(T);
       cap = 0;
       size_t want = n + n / 8 + 16;
-      check(cudaMalloc(&p, want * sizeof(T)), what);
+      if (cudaMalloc(&p, want * sizeof(T)) != cudaSuccess) {
+        // not enough device memory: say how much this array needs and what the device has
+        cudaGetLastError();
+        p = nullptr;
+        size_t free_b = 0, total_b = 0;
+        cudaMemGetInfo(&free_b, &total_b);
+        char msg[160];
+        snprintf(msg, sizeof(msg), ": out of device memory (this array needs %.1f MB, %.1f MB free of %.1f MB)",
+                 want * sizeof(T) / 1048576.0, free_b / 1048576.0, total_b / 1048576.0);
+        throw std::runtime_error(std::string(what) + msg);
+      }
       cap = want;
       if (total) *total += cap * sizeof(T);
       return true;
