@@ -190,8 +190,13 @@ void FixDEMTimestep::change_dt(LAMMPS *lmp, double dt)
   if (dt == update->dt) return;
   // same sequence as fix dt/reset, so every time-dependent part of LAMMPS sees the new step
   update->update_time();
-  update->dt = dt;
-  update->dt_default = 0;
+  set_step(lmp, dt);
+}
+
+void FixDEMTimestep::set_step(LAMMPS *lmp, double dt)
+{
+  lmp->update->dt = dt;
+  lmp->update->dt_default = 0;
   if (lmp->force->pair) lmp->force->pair->reset_dt();
   for (auto &ifix : lmp->modify->get_fix_list()) ifix->reset_dt();
   lmp->output->reset_dt();

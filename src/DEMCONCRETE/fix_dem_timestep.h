@@ -51,6 +51,9 @@ class FixDEMTimestep : public Fix {
   // a new step size, with the bookkeeping every time-dependent part of LAMMPS needs (the
   // sequence of fix dt/reset); nothing when dt is the current step
   static void change_dt(class LAMMPS *lmp, double dt);
+  // the step size and the reset_dt hooks of change_dt, the clock (atime) left as it is: for a
+  // caller that brought the clock up to date itself (run style verlet/gpu)
+  static void set_step(class LAMMPS *lmp, double dt);
   void set_critical(double tc, tagint who)
   {
     tc_last = tc;

@@ -530,8 +530,7 @@ void VerletDEMGPU::diagnostic_pass()
   }
   for (auto &fix : diag_fixes) fix->post_force(vflag);
   try {
-    std::vector<double> kt(3 * (atom->nlocal + atom->nghost)), kr(kt.size());
-    engine->download_forces(atom->f[0], atom->torque[0], kt.data(), kr.data());
+    engine->download_forces(atom->f[0], atom->torque[0], nullptr, nullptr);
   } catch (std::exception &e) {
     error->one(FLERR, "Run style verlet/gpu: {}", e.what());
   }
@@ -580,12 +579,7 @@ void VerletDEMGPU::apply_clock(const gpu_dem::StepStatus &st)
                st.ntimestep, update->ntimestep);
   update->atime = st.atime;
   update->atimestep = st.atimestep;
-  if (st.dt == update->dt) return;
-  update->dt = st.dt;
-  update->dt_default = 0;
-  if (force->pair) force->pair->reset_dt();
-  for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
-  output->reset_dt();
+  if (st.dt != update->dt) FixDEMTimestep::set_step(lmp, st.dt);
 }
 
 // Neighbor::decide(), first part: a fix or a restart file asks for re-neighbouring now

@@ -43,13 +43,6 @@ namespace {
     if (p < m) demc::key_starts_at(p, keys, m, nkeys, start);
   }
 
-  // the old list's pairs are grouped by their lower index a: its keys are ca
-  __global__ void k_copy_keys(int m, const int *a, unsigned *keys)
-  {
-    const int p = blockIdx.x * blockDim.x + threadIdx.x;
-    if (p < m) keys[p] = (unsigned) a[p];
-  }
-
   __global__ void k_count(int n, Grid g, const double *x, const double *radius, int *count,
                           DevStatus *st)
   {
@@ -182,8 +175,7 @@ int Engine::Impl::rebuild_contacts(int &bad_index)
   g.inv = 1.0 / (2.0 * rmax + s.skin);
   g.skin = s.skin;
   g.mask = T - 1;
-  int tbits = 0;
-  while ((1u << tbits) < T) tbits++;
+  const int tbits = bits_for(T - 1);
 
   ghash.reserve(n + 1, "cudaMalloc grid");
   ghash_s.reserve(n + 1, "cudaMalloc grid");
@@ -209,9 +201,9 @@ int Engine::Impl::rebuild_contacts(int &bad_index)
   if (nc == 0) {
     check(cudaMemsetAsync(ogstart.p, 0, (n + 1) * sizeof(int), stream), "old list");
   } else {
-    ckey.reserve(nc, "cudaMalloc contact keys");
-    k_copy_keys<<<blocks(nc), BLOCK, 0, stream>>>(nc, ca.p, ckey.p);
-    k_key_starts<<<blocks(nc), BLOCK, 0, stream>>>(nc, ckey.p, n, ogstart.p);
+    // the keys are ca itself: non-negative indices, the same bits as unsigned
+    k_key_starts<<<blocks(nc), BLOCK, 0, stream>>>(nc, reinterpret_cast<const unsigned *>(ca.p),
+                                                   n, ogstart.p);
     check_kernel("k_key_starts (old list)");
   }
 
@@ -266,7 +258,6 @@ int Engine::Impl::rebuild_contacts(int &bad_index)
                         cudaMemcpyDeviceToDevice, stream),
         "xhold");
   check(cudaMemsetAsync(&st.p->reneighbor, 0, sizeof(int), stream), "reset flag");
-  nbuilds++;
   generation++;
   return nc;
 }
@@ -278,21 +269,17 @@ int Engine::rebuild_contacts(int &bad_index)
   return d->rebuild_contacts(bad_index);
 }
 
-int Engine::contact_builds() const { return d->nbuilds; }
-
 void Engine::download_contact_list(std::vector<int> &a, std::vector<int> &b,
                                    std::vector<double> &fs, std::vector<int> &touch)
 {
-  check(cudaStreamSynchronize(d->stream), "synchronise before download");
   const int nc = d->nc;
   a.resize(nc);
   b.resize(nc);
   fs.resize(3 * (size_t) nc);
   touch.resize(nc);
+  download_contacts(fs.data(), touch.data());    // synchronises first
   d->ca.download(a.data(), nc, "download contact list");
   d->cb.download(b.data(), nc, "download contact list");
-  d->cfs.download(fs.data(), 3 * (size_t) nc, "download contact list");
-  d->ctouch.download(touch.data(), nc, "download contact list");
 }
 
 }    // namespace gpu_dem

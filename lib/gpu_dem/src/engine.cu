@@ -644,8 +644,8 @@ void Engine::download_forces(double *f, double *torque, double *kt, double *kr)
   const size_t n3 = 3 * (size_t) d->nall;
   d->f.download(f, n3, "download f");
   d->t.download(torque, n3, "download torque");
-  d->kt.download(kt, n3, "download kt");
-  d->kr.download(kr, n3, "download kr");
+  if (kt) d->kt.download(kt, n3, "download kt");
+  if (kr) d->kr.download(kr, n3, "download kr");
 }
 
 void Engine::upload_forces(const double *f, const double *torque, const double *kt,

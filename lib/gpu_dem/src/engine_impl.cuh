@@ -38,10 +38,9 @@ namespace detail {
     T *p = nullptr;
     size_t cap = 0;
     size_t *total = nullptr;
-    // returns true if the storage moved (captured graphs must be rebuilt)
-    bool reserve(size_t n, const char *what)
+    void reserve(size_t n, const char *what)
     {
-      if (n <= cap) return false;
+      if (n <= cap) return;
       if (p) cudaFree(p);
       p = nullptr;
       if (total) *total -= cap * sizeof(T);
@@ -60,7 +59,6 @@ namespace detail {
       }
       cap = want;
       if (total) *total += cap * sizeof(T);
-      return true;
     }
     void upload(const T *h, size_t n, const char *what)
     {
@@ -154,7 +152,6 @@ struct Engine::Impl {
   DevArray<int> ca2, cb2, cown2, ctouch2, clinked2;
   DevArray<double> cfs2;
   DevArray<char> cubtmp;
-  int nbuilds = 0;
 
   DevArray<detail::MinIdx> blockmin;
   DevArray<double> dt;

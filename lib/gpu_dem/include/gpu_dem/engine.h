@@ -93,6 +93,7 @@ class Engine {
                       double *acc, int *dsign);
   void download_owned_kinematics(double *x, double *v, double *omega);
   void upload_ghost_kinematics(const double *x, const double *v, const double *omega);
+  // kt, kr may be null (the stiffness sums are then left on the device)
   void download_forces(double *f, double *torque, double *kt, double *kr);
   void upload_forces(const double *f, const double *torque, const double *kt, const double *kr);
 
@@ -123,7 +124,6 @@ class Engine {
   // old list carried over; only for nall == nlocal. Returns the candidate count, or -1 with
   // bad_index set if a DE has more than 64 candidates.
   int rebuild_contacts(int &bad_index);
-  int contact_builds() const;
   // the current candidates (after device rebuilds): pairs a < b (local indices), history
   void download_contact_list(std::vector<int> &a, std::vector<int> &b, std::vector<double> &fs,
                              std::vector<int> &touch);
