@@ -35,7 +35,7 @@ run 0
         lmp.command("run 10 pre no post no")
         series.append(lmp.numpy.extract_compute("en", 0, 1).copy())
     e = np.array(series)
-    links = lmp.numpy.extract_compute("links", 0, 1)
+    links = lmp.numpy.extract_compute("links", 0, 1).copy()   # a view dies with close()
     lmp.close()
     e0 = e[:20, 8].mean()
     # every dissipation channel worked
