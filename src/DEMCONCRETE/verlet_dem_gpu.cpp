@@ -94,8 +94,8 @@ uint64_t pair_key(tagint a, tagint b)
 VerletDEMGPU::VerletDEMGPU(LAMMPS *lmp, int narg, char **arg) :
     Verlet(lmp, narg, arg), engine(nullptr), device(-1), deterministic(1), neigh_request(1),
     use_graph(1), neigh_device(false), device_rebuilt(false), links(nullptr),
-    contacts(nullptr), fix_dt(nullptr), fix_special(nullptr), acc_index(-1), sign_index(-1),
-    ghosts(false)
+    contacts(nullptr), fix_dt(nullptr), fix_special(nullptr), raw_wanted(false), acc_index(-1),
+    sign_index(-1), ghosts(false)
 {
 }
 
@@ -205,6 +205,7 @@ void VerletDEMGPU::classify_fixes()
   fix_dt = nullptr;
   fix_special = nullptr;
   diag_fixes.clear();
+  raw_wanted = false;
   host_fixes.clear();
   const int per_step = INITIAL_INTEGRATE | POST_INTEGRATE | PRE_FORCE | PRE_REVERSE | POST_FORCE |
       FINAL_INTEGRATE | END_OF_STEP;
@@ -214,6 +215,7 @@ void VerletDEMGPU::classify_fixes()
     if (style == "nve/sphere" || style == "gravity" || style == "setforce" ||
         style == "freeze" || style == "dem/damping") {
       if (style == "gravity" || style == "setforce" || style == "freeze") diag_fixes.push_back(fix);
+      if (style == "setforce" || style == "freeze") raw_wanted = true;
       continue;    // checked and turned into device operations in configure_engine()
     }
     if (style == "dem/timestep") {
@@ -506,27 +508,46 @@ void VerletDEMGPU::process_events()
   if (fix_special && !ev.empty()) fix_special->pre_force(0);
 }
 
-// what LAMMPS's computes and outputs read besides the state: link and contact counts and
-// energies (from device reductions), and, when this step tallies energies or the virial
-// (eflag/vflag: pe, press, ...), the styles' own re-evaluation on the host; fix energies;
-// forces are the device's
-void VerletDEMGPU::diagnostic_pass()
+// the device's link and contact counts and energies (read before any re-upload clears them)
+void VerletDEMGPU::read_device_diagnostics(DeviceDiag &dd)
 {
-  if (eflag || vflag) {
+  try {
+    engine->diagnostics(dd.counts, dd.link_energy, dd.contacts, dd.contact_energy);
+  } catch (std::exception &e) {
+    error->one(FLERR, "Run style verlet/gpu: {}", e.what());
+  }
+}
+
+// the forces of this step before the device's fix operations (setforce / freeze report them)
+void VerletDEMGPU::keep_raw_forces()
+{
+  const std::size_t n3 = 3 * (std::size_t) (atom->nlocal + atom->nghost);
+  raw_f.resize(n3);
+  raw_t.resize(n3);
+  engine->download_forces(raw_f.data(), raw_t.data(), nullptr, nullptr);
+}
+
+// what LAMMPS's computes and outputs read besides the state: link and contact counts and
+// energies (from device reductions), or, where this step tallies energies or the virial
+// (eflag/vflag: pe, press, ...) or setforce / freeze need the forces before them and the
+// device's were not kept, the styles' own re-evaluation on the host; fix outputs; the forces
+// left in atom->f are the device's
+void VerletDEMGPU::diagnostic_pass(bool host_eval, const DeviceDiag &dd, bool raw_ok)
+{
+  if (host_eval) {
     update->setupflag = 1;    // the styles rebuild forces without advancing any history
     force_clear();
     if (force->pair) force->pair->compute(eflag, vflag);
     if (atom->molecular && force->bond) force->bond->compute(eflag, vflag);
     update->setupflag = 0;
+    if (force->newton) comm->reverse_comm();    // as Verlet does before post_force
   } else {
-    double cnt[3], el, nc, ec;
-    try {
-      engine->diagnostics(cnt, el, nc, ec);
-    } catch (std::exception &e) {
-      error->one(FLERR, "Run style verlet/gpu: {}", e.what());
+    if (links) links->set_device_diagnostics(dd.counts, dd.link_energy);
+    if (contacts) contacts->set_device_diagnostics(dd.contacts, dd.contact_energy);
+    if (raw_ok) {
+      std::memcpy(atom->f[0], raw_f.data(), 3 * atom->nlocal * sizeof(double));
+      std::memcpy(atom->torque[0], raw_t.data(), 3 * atom->nlocal * sizeof(double));
     }
-    if (links) links->set_device_diagnostics(cnt, el);
-    if (contacts) contacts->set_device_diagnostics(nc, ec);
   }
   for (auto &fix : diag_fixes) fix->post_force(vflag);
   try {
@@ -579,7 +600,41 @@ void VerletDEMGPU::apply_clock(const gpu_dem::StepStatus &st)
                st.ntimestep, update->ntimestep);
   update->atime = st.atime;
   update->atimestep = st.atimestep;
-  if (st.dt != update->dt) FixDEMTimestep::set_step(lmp, st.dt);
+  if (st.dt != update->dt) {
+    // the device changed the step at the end of step atimestep, as the CPU fix would have:
+    // LAMMPS's hooks (time-based dump schedule) see that step, as on the CPU
+    const bigint now = update->ntimestep;
+    update->ntimestep = st.atimestep;
+    FixDEMTimestep::set_step(lmp, st.dt);
+    update->ntimestep = now;
+  }
+}
+
+// several ranks (or ghosts): each device found the stable step of its own DEs at the end of
+// this step; LAMMPS's step is the smallest of them (fix dem/timestep's MPI_Allreduce), and a
+// device that found another one takes the agreed clock before the next step starts
+void VerletDEMGPU::agree_clock(const gpu_dem::StepStatus &st)
+{
+  if (st.ntimestep != update->ntimestep)
+    error->one(FLERR, "Run style verlet/gpu: the device is at step {} and LAMMPS at step {}",
+               st.ntimestep, update->ntimestep);
+  double dt = st.dt;
+  MPI_Allreduce(&st.dt, &dt, 1, MPI_DOUBLE, MPI_MIN, world);
+  FixDEMTimestep::change_dt(lmp, dt);    // LAMMPS's own bookkeeping (update_time, reset_dt)
+  if (st.dt != update->dt || st.atime != update->atime || st.atimestep != update->atimestep) {
+    try {
+      engine->set_clock(update->dt, update->atime, update->atimestep, update->ntimestep);
+    } catch (std::exception &e) {
+      error->one(FLERR, "Run style verlet/gpu: {}", e.what());
+    }
+  }
+}
+
+// link events pile up on the device between synchronisations: hand them over while the
+// buffer is at most half full (the device stops with an error if it overflows)
+void VerletDEMGPU::drain_events(const gpu_dem::StepStatus &st)
+{
+  if (st.nevents > engine->event_capacity() / 2) process_events();
 }
 
 // Neighbor::decide(), first part: a fix or a restart file asks for re-neighbouring now
@@ -731,8 +786,8 @@ void VerletDEMGPU::check_status(const gpu_dem::StepStatus &st)
   if (st.error == 1)
     error->one(FLERR, "Fix dem/timestep: DE {} has a negative or NaN stiffness sum; check the "
                "link and contact coefficients", atom->tag[st.error_index]);
-  if (st.error == 2)
-    error->all(FLERR, "Fix dem/timestep: the stable time step fell below min (set by DE {})",
+  if (st.error == 2)    // one: only the ranks whose device saw it get here
+    error->one(FLERR, "Fix dem/timestep: the stable time step fell below min (set by DE {})",
                atom->tag[st.error_index]);
   if (st.error == 3)
     error->one(FLERR, "Run style verlet/gpu: DE {} has more than 64 contact candidates",
@@ -782,10 +837,15 @@ void VerletDEMGPU::run(int n)
         timer->stamp(Timer::PAIR);
         check_status(st);
         apply_clock(st);
+        drain_events(st);
         if (due) {
           int flag = neighbor->dist_check == 0 ? 1 : st.reneighbor, all = 0;
           MPI_Allreduce(&flag, &all, 1, MPI_INT, MPI_MAX, world);
           if (all) (neigh_device ? device_build : host_build) = true;
+          // Neighbor::check_distance's count of builds due at the first allowed check
+          if (all && neighbor->dist_check &&
+              neighbor->ago == std::max(neighbor->every, neighbor->delay))
+            neighbor->ndanger++;
         }
       }
       if (host_build) {
@@ -803,19 +863,33 @@ void VerletDEMGPU::run(int n)
       }
 
       timer->stamp();
+      int sync = sync_step(ntimestep);
+      // a synchronised step with setforce / freeze: the forces before them are kept
+      const bool raw = raw_wanted && sync == SYNC_FULL;
       if (ghosts) {
         engine->compute_forces();
         reverse_ghost_forces();
+        if (raw) keep_raw_forces();
+        engine->finish_step();
+      } else if (raw) {
+        engine->compute_forces();
+        keep_raw_forces();
         engine->finish_step();
       } else {
         engine->forces_and_finish();
       }
-      int sync = sync_step(ntimestep);
       i++;
       const bool stop = i < n && timer->check_timeout(i);
       if (stop) {
         update->nsteps = i;
         sync = SYNC_FULL;
+      }
+      if (ghosts) {    // every step: the ranks agree on the next step size first
+        st = engine->status();
+        timer->stamp(Timer::PAIR);
+        check_status(st);
+        agree_clock(st);
+        drain_events(st);
       }
       if (sync == SYNC_NONE && i < n) {
         engine->begin_step();
@@ -823,10 +897,12 @@ void VerletDEMGPU::run(int n)
         timer->stamp(Timer::PAIR);
         continue;
       }
-      st = engine->status();
-      timer->stamp(Timer::PAIR);
-      check_status(st);
-      apply_clock(st);
+      if (!ghosts) {
+        st = engine->status();
+        timer->stamp(Timer::PAIR);
+        check_status(st);
+        apply_clock(st);
+      }
 
       if (sync == SYNC_EVENTS) {
         // a breaks/local record is due: the events are enough
@@ -842,16 +918,24 @@ void VerletDEMGPU::run(int n)
       // contact history is needed on the host (energies or virial tallied, end of the run) and
       // the device has its own candidates, a re-neighbouring hands them over
       timer->stamp();
-      if (device_rebuilt && (eflag || vflag || ntimestep == update->laststep || stop)) {
+      // read by local index before a re-neighbouring may reorder the DEs
+      tagint who = st.tc_index >= 0 && st.tc_index < atom->nlocal ? atom->tag[st.tc_index] : 0;
+      const bool handover =
+          device_rebuilt && (eflag || vflag || ntimestep == update->laststep || stop);
+      const bool raw_ok = raw && !stop && !handover;    // still in this order of the DEs
+      const bool host_eval = eflag || vflag || (raw_wanted && !raw_ok);
+      DeviceDiag dd{};
+      if (!host_eval) read_device_diagnostics(dd);
+      if (handover) {
         reneighbor();
         timer->stamp(Timer::NEIGH);
       } else {
         sync_host();
       }
-      diagnostic_pass();
+      diagnostic_pass(host_eval, dd, raw_ok);
       if (fix_dt) {
         double tc = st.tc, all;
-        tagint who = st.tc_index >= 0 ? atom->tag[st.tc_index] : 0, whoall;
+        tagint whoall;
         MPI_Allreduce(&tc, &all, 1, MPI_DOUBLE, MPI_MIN, world);
         if (tc != all) who = 0;
         MPI_Allreduce(&who, &whoall, 1, MPI_LMP_TAGINT, MPI_MAX, world);
@@ -883,7 +967,7 @@ void VerletDEMGPU::configure_engine() {}
 void VerletDEMGPU::upload_all() {}
 void VerletDEMGPU::sync_host() {}
 void VerletDEMGPU::process_events() {}
-void VerletDEMGPU::diagnostic_pass() {}
+void VerletDEMGPU::diagnostic_pass(bool, const DeviceDiag &, bool) {}
 void VerletDEMGPU::setup(int flag) { Verlet::setup(flag); }
 void VerletDEMGPU::setup_minimal(int flag) { Verlet::setup_minimal(flag); }
 void VerletDEMGPU::to_device() {}

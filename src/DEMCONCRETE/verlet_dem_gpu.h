@@ -61,7 +61,9 @@ class VerletDEMGPU : public Verlet {
   class PairDEMContact *contacts;
   class FixDEMTimestep *fix_dt;
   class Fix *fix_special;
-  std::vector<class Fix *> diag_fixes;    // gravity / setforce: re-run for their outputs
+  std::vector<class Fix *> diag_fixes;    // gravity / setforce / freeze: re-run for outputs
+  bool raw_wanted;    // setforce / freeze report the force before them: keep the raw forces
+  std::vector<double> raw_f, raw_t;    // the device's forces before its fix operations
   std::vector<HostFix> host_fixes;
   int acc_index, sign_index;
   bool ghosts;    // ghost DEs exist: forward/reverse communication through the host
@@ -77,7 +79,13 @@ class VerletDEMGPU : public Verlet {
   enum { SYNC_NONE = 0, SYNC_EVENTS = 1, SYNC_FULL = 2 };
   void sync_host();
   void process_events();
-  void diagnostic_pass();
+  struct DeviceDiag {
+    double counts[3], link_energy, contacts, contact_energy;
+  };
+  void read_device_diagnostics(DeviceDiag &dd);
+  void diagnostic_pass(bool host_eval, const DeviceDiag &dd, bool raw_ok);
+  void keep_raw_forces();
+  void drain_events(const gpu_dem::StepStatus &st);
   bool forced_reneighbor();
   bool check_due();
   void reneighbor();
@@ -85,6 +93,7 @@ class VerletDEMGPU : public Verlet {
   void write_contact_history(const std::vector<int> &a, const std::vector<int> &b,
                              const std::vector<double> &fs, const std::vector<int> &touch);
   void apply_clock(const gpu_dem::StepStatus &st);
+  void agree_clock(const gpu_dem::StepStatus &st);
   void check_status(const gpu_dem::StepStatus &st);
   int sync_step(bigint n);
   void exchange_ghost_kinematics();

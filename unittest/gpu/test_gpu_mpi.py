@@ -33,7 +33,7 @@ def _run(tmp_path, nprocs, gpu, tag):
                    cwd=case, check=True, capture_output=True)
     inp = tmp_path / f"in.{tag}"
     inp.write_text(f"include {os.path.join(HERE, 'in.gpu_scene')}\nrun {STEPS}\n"
-                   "print \"RESULT $(c_links[4]) $(c_links[5]) $(v_vz:%.12g)\"\n")
+                   "print \"RESULT $(c_links[4]) $(c_links[5]) $(v_vz:%.12g) $(time:%.12g)\"\n")
     cmd = (MPIEXEC + ["-np", str(nprocs)] if nprocs > 1 else []) + [
         LMP, "-in", str(inp), "-log", str(tmp_path / f"log.{tag}"), "-nocite", "-screen", "none",
         "-var", "slab", os.path.join(case, "cache", "slab_1.data"),
@@ -43,8 +43,8 @@ def _run(tmp_path, nprocs, gpu, tag):
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=1200)
     log = (tmp_path / f"log.{tag}").read_text()
     assert p.returncode == 0, (p.stdout + p.stderr + log)[-3000:]
-    t, s, vz = re.findall(r"^RESULT (\S+) (\S+) (\S+)", log, re.M)[-1]
-    return float(t), float(s), float(vz)
+    t, s, vz, time = re.findall(r"^RESULT (\S+) (\S+) (\S+) (\S+)", log, re.M)[-1]
+    return float(t), float(s), float(vz), float(time)
 
 
 def test_two_ranks_one_gpu(tmp_path):
@@ -56,3 +56,7 @@ def test_two_ranks_one_gpu(tmp_path):
     for k in (0, 1):
         assert abs(got[k] - ref[k]) <= 0.005 * ref[k]
     assert abs(got[2] - ref[2]) <= 0.005 * abs(ref[2])
+    # one step size for all ranks (the smallest, as fix dem/timestep's MPI_Allreduce): the
+    # simulated time of the same number of steps matches up to the breakage differences
+    print(f"simulated time: 1 CPU rank {ref[3]:.12g} s, 2 ranks on 1 GPU {got[3]:.12g} s")
+    assert abs(got[3] - ref[3]) <= 1e-3 * ref[3]

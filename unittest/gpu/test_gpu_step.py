@@ -79,7 +79,9 @@ def counts(L):
     return {"e_links": L.extract_compute("en", 0, 1)[0], "e_contacts": L.extract_compute("en", 0, 1)[1],
             "intact": L.extract_compute("links", 0, 1)[0], "tension": L.extract_compute("links", 0, 1)[3],
             "shear": L.extract_compute("links", 0, 1)[4], "contacts": L.extract_compute("links", 0, 1)[6],
-            "vz": L.extract_variable("vz"), "dt": L.extract_global("dt"), "time": L.extract_global("atime")}
+            "vz": L.extract_variable("vz"), "dt": L.extract_global("dt"), "time": L.extract_global("atime"),
+            # fix setforce's support reaction: the force before it acted (the device's raw forces)
+            "reaction": L.extract_fix("hold", 0, 1, 2)}
 
 
 @pytest.mark.parametrize("neigh", NEIGH)
@@ -151,6 +153,14 @@ def test_impact_breakage_and_determinism(specimen, cpu_impact, neigh):
     tol = 1e-9 if neigh == "no" else 0.005
     for q in ("intact", "contacts", "e_links", "e_contacts"):
         assert abs(c_g1[q] - c_cpu[q]) <= tol * abs(c_cpu[q]), q
+    # the reaction is a sum of a few hundred support forces of a chaotic state: the CPU's bits
+    # with neigh no; with device detection it must be there (not the set value 0) and similar
+    print(f"neigh {neigh} support reaction CPU {c_cpu['reaction']:.9g} GPU {c_g1['reaction']:.9g} N")
+    assert c_cpu["reaction"] != 0.0
+    if neigh == "no":
+        assert abs(c_g1["reaction"] - c_cpu["reaction"]) <= 1e-9 * abs(c_cpu["reaction"])
+    else:
+        assert abs(c_g1["reaction"] - c_cpu["reaction"]) <= 0.5 * abs(c_cpu["reaction"])
     print(f"GPU vs CPU: {int((x_g1 == x_cpu).all(axis=1).sum())}/{len(x_cpu)} DEs bit-identical")
 
 

@@ -51,7 +51,7 @@ namespace {
     int list[MAXC];
     bool over = false;
     count[i] = demc::grid_partners(i, g, x, radius, list, over);
-    if (over) {
+    if (over && st->error != 4) {    // a non-finite position is the cause to report
       st->error = 3;
       st->error_index = i;
     }

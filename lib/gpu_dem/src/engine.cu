@@ -424,6 +424,7 @@ namespace {
       __syncthreads();
     }
     if (threadIdx.x != 0) return;
+    if (st->error) return;    // the first error is the one the host reports
     const MinIdx m = sh[0];
     if (m.t2 < 0.0) {
       st->error = 1;
@@ -539,7 +540,10 @@ Engine::Engine(int device) : d(new Impl)
                              std::to_string(n) + " visible)");
   d->device = device;
   check(cudaSetDevice(device), "cudaSetDevice");
-  check(cudaStreamCreateWithFlags(&d->stream, cudaStreamNonBlocking), "cudaStreamCreate");
+  // a blocking stream: the plain cudaMemcpy/cudaMemset of the uploads and event resets run on
+  // the legacy default stream and must be ordered with the step's kernels (a pageable
+  // host-to-device cudaMemcpy may return before its DMA lands; cudaMemset is asynchronous)
+  check(cudaStreamCreate(&d->stream), "cudaStreamCreate");
   check(cudaMallocHost(&d->h_st, sizeof(DevStatus)), "cudaMallocHost(status)");
   d->st.reserve(1, "cudaMalloc(status)");
   d->dt.reserve(1, "cudaMalloc(dt)");
@@ -562,6 +566,8 @@ std::string Engine::device_name() const
 }
 
 size_t Engine::memory_bytes() const { return d->bytes; }
+
+int Engine::event_capacity() const { return d->evcap; }
 
 void Engine::configure(const Settings &s, const std::vector<Op> &ops,
                        const std::vector<demc::AnyLinkParams> &link_types,

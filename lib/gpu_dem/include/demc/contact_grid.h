@@ -58,7 +58,8 @@ DEMC_HD int grid_partners(int i, const GridView &g, const double *x, const doubl
           if (j <= i) continue;
           const double ddx = x[3 * j] - xi, ddy = x[3 * j + 1] - yi, ddz = x[3 * j + 2] - zi;
           const double rc = ri + radius[j] + g.skin;
-          if (ddx * ddx + ddy * ddy + ddz * ddz >= rc * rc) continue;
+          // written so that a NaN distance is rejected (error 4 is the report, not 3)
+          if (!(ddx * ddx + ddy * ddy + ddz * ddz < rc * rc)) continue;
           if (m < GRID_MAXC)
             list[m++] = j;
           else

@@ -130,6 +130,7 @@ class Engine {
   // wait for the device and report
   StepStatus status();
   void download_events(std::vector<Event> &ev);    // and clears them
+  int event_capacity() const;    // events the device buffer holds between downloads
   // what the computes read after the last force evaluation, this rank's share (links across
   // ranks count half): links per demc::LinkClass (3), their elastic energy, touching contacts,
   // their elastic energy; summed in a fixed order (reproducible)
