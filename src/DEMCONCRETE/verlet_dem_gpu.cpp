@@ -292,6 +292,7 @@ void VerletDEMGPU::configure_engine()
 
   std::vector<gpu_dem::Op> ops;
   int nve = 0;
+  bool damping_seen = false;
   for (auto &fix : modify->get_fix_list()) {
     const std::string style = base_style(fix->style);
     gpu_dem::Op op{};
@@ -322,11 +323,17 @@ void VerletDEMGPU::configure_engine()
     } else if (style == "freeze") {
       op.kind = gpu_dem::Op::FREEZE;
     } else if (style == "dem/damping") {
+      damping_seen = true;
       op.kind = gpu_dem::Op::DAMPING;
       op.lambda = dynamic_cast<FixDEMDamping *>(fix)->damping_lambda();
     } else {
       continue;
     }
+    if ((op.kind == gpu_dem::Op::SETFORCE || op.kind == gpu_dem::Op::FREEZE) && damping_seen &&
+        comm->me == 0 && warned_host_fixes.insert("damping before " + std::string(fix->id)).second)
+      error->warning(FLERR, "Run style verlet/gpu: fix {} ({}) comes after fix dem/damping; the "
+                     "force it reports excludes the damping force (on the CPU it includes it)",
+                     fix->id, style);
     ops.push_back(op);
   }
   if (nve > 1 && comm->me == 0)
@@ -525,6 +532,7 @@ void VerletDEMGPU::keep_raw_forces()
   raw_f.resize(n3);
   raw_t.resize(n3);
   engine->download_forces(raw_f.data(), raw_t.data(), nullptr, nullptr);
+  raw_tag.assign(atom->tag, atom->tag + atom->nlocal);    // a handover may reorder the DEs
 }
 
 // what LAMMPS's computes and outputs read besides the state: link and contact counts and
@@ -544,9 +552,17 @@ void VerletDEMGPU::diagnostic_pass(bool host_eval, const DeviceDiag &dd, bool ra
   } else {
     if (links) links->set_device_diagnostics(dd.counts, dd.link_energy);
     if (contacts) contacts->set_device_diagnostics(dd.contacts, dd.contact_energy);
-    if (raw_ok) {
-      std::memcpy(atom->f[0], raw_f.data(), 3 * atom->nlocal * sizeof(double));
-      std::memcpy(atom->torque[0], raw_t.data(), 3 * atom->nlocal * sizeof(double));
+  }
+  if (raw_ok) {
+    // the step's own forces (a host re-evaluation sees the end-of-step velocities instead)
+    double **f = atom->f, **t = atom->torque;
+    for (std::size_t k = 0; k < raw_tag.size(); k++) {
+      const int i = atom->map(raw_tag[k]);
+      if (i < 0 || i >= atom->nlocal) continue;
+      for (int w = 0; w < 3; w++) {
+        f[i][w] = raw_f[3 * k + w];
+        t[i][w] = raw_t[3 * k + w];
+      }
     }
   }
   for (auto &fix : diag_fixes) fix->post_force(vflag);
@@ -618,8 +634,11 @@ void VerletDEMGPU::agree_clock(const gpu_dem::StepStatus &st)
   if (st.ntimestep != update->ntimestep)
     error->one(FLERR, "Run style verlet/gpu: the device is at step {} and LAMMPS at step {}",
                st.ntimestep, update->ntimestep);
-  double dt = st.dt;
-  MPI_Allreduce(&st.dt, &dt, 1, MPI_DOUBLE, MPI_MIN, world);
+  // a device whose DEs are all in free flight kept the step: it does not vote (as the CPU
+  // fix keeps the step only where the global critical time is free flight)
+  double mine = fix_dt && st.tc >= 1.0e299 ? 1.0e300 : st.dt, dt = mine;
+  MPI_Allreduce(&mine, &dt, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (dt >= 1.0e299) dt = update->dt;
   FixDEMTimestep::change_dt(lmp, dt);    // LAMMPS's own bookkeeping (update_time, reset_dt)
   if (st.dt != update->dt || st.atime != update->atime || st.atimestep != update->atimestep) {
     try {
@@ -675,6 +694,16 @@ void VerletDEMGPU::reneighbor()
   }
   const int sortflag = atom->sortfreq > 0;
   sync_host();
+  // the forces of the last step start the next one (the first half kick) but are not moved by
+  // migration or sorting (AtomVec::copy): kept by atom ID across them
+  const int nold = atom->nlocal;
+  std::vector<tagint> ftag(atom->tag, atom->tag + nold);
+  std::vector<double> fkeep(6 * (std::size_t) nold);
+  for (int i = 0; i < nold; i++)
+    for (int w = 0; w < 3; w++) {
+      fkeep[6 * i + w] = atom->f[i][w];
+      fkeep[6 * i + 3 + w] = atom->torque[i][w];
+    }
   if (modify->n_pre_exchange) modify->pre_exchange();
   domain->pbc();
   if (domain->box_change) {
@@ -685,6 +714,14 @@ void VerletDEMGPU::reneighbor()
   comm->exchange();
   if (sortflag && update->ntimestep >= atom->nextsort) atom->sort();
   comm->borders();
+  for (int k = 0; k < nold; k++) {
+    const int i = atom->map(ftag[k]);
+    if (i < 0 || i >= atom->nlocal) continue;    // migrated (several ranks re-neighbour only before forces)
+    for (int w = 0; w < 3; w++) {
+      atom->f[i][w] = fkeep[6 * k + w];
+      atom->torque[i][w] = fkeep[6 * k + 3 + w];
+    }
+  }
   if (modify->n_pre_neighbor) modify->pre_neighbor();
   neighbor->build(1);
   if (modify->n_post_neighbor) modify->post_neighbor();
@@ -922,7 +959,7 @@ void VerletDEMGPU::run(int n)
       tagint who = st.tc_index >= 0 && st.tc_index < atom->nlocal ? atom->tag[st.tc_index] : 0;
       const bool handover =
           device_rebuilt && (eflag || vflag || ntimestep == update->laststep || stop);
-      const bool raw_ok = raw && !stop && !handover;    // still in this order of the DEs
+      const bool raw_ok = raw;    // kept by atom ID, so a handover's reordering is harmless
       const bool host_eval = eflag || vflag || (raw_wanted && !raw_ok);
       DeviceDiag dd{};
       if (!host_eval) read_device_diagnostics(dd);

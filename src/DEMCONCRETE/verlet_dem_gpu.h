@@ -64,6 +64,7 @@ class VerletDEMGPU : public Verlet {
   std::vector<class Fix *> diag_fixes;    // gravity / setforce / freeze: re-run for outputs
   bool raw_wanted;    // setforce / freeze report the force before them: keep the raw forces
   std::vector<double> raw_f, raw_t;    // the device's forces before its fix operations
+  std::vector<tagint> raw_tag;         // their DEs
   std::vector<HostFix> host_fixes;
   int acc_index, sign_index;
   bool ghosts;    // ghost DEs exist: forward/reverse communication through the host
