@@ -412,7 +412,9 @@ void VerletDEMGPU::upload_all()
   c_owner_is_a.resize(ncand);
   c_fs.resize(3 * ncand);
   c_touch.resize(ncand);
-  std::unordered_map<uint64_t, int> linked_pairs;
+  // linked candidates by local indices (the bond list's closest images), and by atom IDs for
+  // a bond end that is a ghost image the list holds under another index
+  std::unordered_map<uint64_t, int> linked_local, linked_tags;
   for (std::size_t c = 0; c < ncand; c++) {
     const Cand &q = cands[c];
     ca[c] = q.a;
@@ -423,7 +425,10 @@ void VerletDEMGPU::upload_all()
     c_owner_is_a[c] = q.own;
     for (int k = 0; k < 3; k++) c_fs[3 * c + k] = q.fs[k];
     c_touch[c] = q.touch;
-    if (q.linked) linked_pairs[pair_key(tag[q.a], tag[q.b])] = (int) c;
+    if (q.linked) {
+      linked_local[pair_key(q.a, q.b)] = (int) c;
+      linked_tags[pair_key(tag[q.a], tag[q.b])] = (int) c;
+    }
   }
   device_rebuilt = false;
 
@@ -444,15 +449,22 @@ void VerletDEMGPU::upload_all()
       demc::AnyLinkParams p;
       if (!links->device_params(ltype[n], p))
         error->one(FLERR, "Run style verlet/gpu: link type {} has no coefficients", ltype[n]);
-      auto it = linked_pairs.find(pair_key(tag[i1], tag[i2]));
-      if (it != linked_pairs.end()) lcand[n] = it->second;
+      auto il = linked_local.find(pair_key(i1, i2));
+      if (il != linked_local.end()) {
+        lcand[n] = il->second;
+      } else {
+        auto it = linked_tags.find(pair_key(tag[i1], tag[i2]));
+        if (it != linked_tags.end()) lcand[n] = it->second;
+      }
     }
   }
 
+  // LAMMPS's positions of its last build: the device's displacement check counts from them
+  double **xh = neighbor->dist_check ? neighbor->get_xhold() : nullptr;
   try {
     engine->upload_atoms(nlocal, nall, atom->x[0], atom->v[0], atom->omega[0], atom->f[0],
                          atom->torque[0], atom->radius, atom->rmass, atom->type, atom->mask,
-                         nlocal ? acc[0] : nullptr, dsign);
+                         nlocal ? acc[0] : nullptr, dsign, xh && nlocal ? xh[0] : nullptr);
     engine->upload_contacts((int) ca.size(), ca.data(), cb.data(), c_owner_is_a.data(),
                             c_fs.data(), c_touch.data(), linked.data());
     engine->upload_links(nb, l_i1.data(), l_i2.data(), ltype.data(),

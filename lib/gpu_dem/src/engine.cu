@@ -191,7 +191,7 @@ namespace {
       return;
     }
     const int i1 = li1[l], i2 = li2[l];
-    // only the rows of this law's state: a concrete link moves 11 of the 16 doubles
+    // only the rows of this law's state (concrete 13, steel 11 of the 16 doubles)
     const int ns = demc::any_link_state_size(P.lp[bt].law);
     double h[NH];
     for (int k = 0; k < NH; k++) h[k] = k < ns ? hist[(size_t) k * nl + l] : 0.0;
@@ -398,7 +398,7 @@ namespace {
         const double m = rmass[i];
         const double inertia = 0.4 * m * radius[i] * radius[i];
         mine.t2 = demc::critical_time_sq(m, inertia, &kt[3 * i], &kr[3 * i]);
-        mine.idx = i;
+        mine.idx = mine.t2 < 1.0e300 ? i : -1;    // a free DE sets nothing (as the CPU fix)
       }
     }
     sh[threadIdx.x] = mine;
@@ -469,7 +469,9 @@ namespace {
       v[demc::any_link_class(lp[ltype[k]], h)] += w;
       v[3] += w * le_el[k];
     }
-    if (k < nc && ctouch[k]) {
+    // touching as evaluated this step: a skipped (linked) candidate keeps a stale touch flag
+    // but has no energy; a touching contact has some (K_n > 0, overlap > 0)
+    if (k < nc && ctouch[k] && ce_el[k] > 0.0) {
       const double w = newton_pair ? 1.0 : (ca[k] < nlocal ? 0.5 : 0.0) + (cb[k] < nlocal ? 0.5 : 0.0);
       v[4] += w;
       v[5] += w * ce_el[k];
@@ -584,7 +586,8 @@ void Engine::configure(const Settings &s, const std::vector<Op> &ops,
 void Engine::upload_atoms(int nlocal, int nall, const double *x, const double *v,
                           const double *omega, const double *f, const double *torque,
                           const double *radius, const double *rmass, const int *type,
-                          const int *mask, const double *acc, const int *dsign)
+                          const int *mask, const double *acc, const int *dsign,
+                          const double *xhold)
 {
   check(cudaStreamSynchronize(d->stream), "synchronise before upload");
   d->nlocal = nlocal;
@@ -603,7 +606,9 @@ void Engine::upload_atoms(int nlocal, int nall, const double *x, const double *v
   d->dsign.upload(dsign, nlocal, "upload damping signs");
   d->kt.reserve(n3, "cudaMalloc kt");
   d->kr.reserve(n3, "cudaMalloc kr");
-  d->xhold.upload(x, 3 * (size_t) nlocal, "upload xhold");
+  // the displacement check counts from LAMMPS's last build, not from this upload (a run
+  // with pre no uploads without building)
+  d->xhold.upload(xhold ? xhold : x, 3 * (size_t) nlocal, "upload xhold");
   d->blockmin.reserve(blocks(nlocal), "cudaMalloc blockmin");
   check(cudaMemset(&d->st.p->reneighbor, 0, sizeof(int)), "reset re-neighbouring flag");
   d->rmax = 0.0;

@@ -88,7 +88,8 @@ class Engine {
   void upload_atoms(int nlocal, int nall, const double *x, const double *v, const double *omega,
                     const double *f, const double *torque, const double *radius,
                     const double *rmass, const int *type, const int *mask, const double *acc,
-                    const int *dsign);
+                    const int *dsign, const double *xhold);    // xhold: positions of the last
+                                                                // neighbour build (null: x)
   void download_atoms(double *x, double *v, double *omega, double *f, double *torque,
                       double *acc, int *dsign);
   void download_owned_kinematics(double *x, double *v, double *omega);
