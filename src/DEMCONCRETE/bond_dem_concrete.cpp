@@ -36,7 +36,7 @@ BondDEMConcrete::~BondDEMConcrete()
 // links can stretch to the rupture opening (remnants: to the open factor) before they go
 double BondDEMConcrete::max_link_stretch(const demc::ConcreteParams &p)
 {
-  double stretch = 1.0 + (1.0 + p.zeta) * p.T / p.E;
+  double stretch = 1.0 + (1.0 + p.zeta) * p.T * (p.rate ? p.dif_max : 1.0) / p.E;
   if (p.remnant == demc::REMNANT_ALL) stretch = std::fmax(stretch, p.remnant_open);
   return stretch;
 }
@@ -62,7 +62,8 @@ bool BondDEMConcrete::history_intact(int, const double *h) const
    bond_coeff N micro E_mu rs T C0 phi_i phi_c zeta [keywords]
    bond_coeff N macro E nu T C0 phi_i phi_c zeta [hentz a b c] [keywords]
    keywords: remnant none|shear|all [open], coupling yes|no,
-             rotation free|blocked|mtl [beta_r eta_r beta_tw eta_tw]
+             rotation free|blocked|mtl [beta_r eta_r beta_tw eta_tw],
+             rate fc tau dif_max (Malvar-Ross strain-rate dependence of T)
 ------------------------------------------------------------------------- */
 
 demc::ConcreteParams BondDEMConcrete::parse_coeff(LAMMPS *lmp, int narg, char **arg)
@@ -164,6 +165,22 @@ demc::ConcreteParams BondDEMConcrete::parse_coeff(LAMMPS *lmp, int narg, char **
         error->all(FLERR, "Bond dem/concrete: rotation must be free, blocked or mtl, got {}",
                    arg[iarg + 1]);
       }
+    } else if (strcmp(arg[iarg], "rate") == 0) {
+      if (iarg + 4 > narg)
+        error->all(FLERR, "Bond dem/concrete: rate needs fc tau dif_max (compressive strength "
+                   "[Pa], filter time [s], largest DIF)");
+      const double fc = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      p.rate_tau = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      p.dif_max = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+      if (!(fc > 0.0)) error->all(FLERR, "Bond dem/concrete: rate fc must be > 0, got {}", arg[iarg + 1]);
+      if (!(p.rate_tau > 0.0))
+        error->all(FLERR, "Bond dem/concrete: rate tau must be > 0, got {}", arg[iarg + 2]);
+      if (!(p.dif_max >= 1.0))
+        error->all(FLERR, "Bond dem/concrete: rate dif_max must be >= 1, got {}", arg[iarg + 3]);
+      p.rate = 1;
+      p.rate_delta = 1.0 / (1.0 + 8.0 * fc / 10.0e6);    // Malvar & Ross (1998), f_c0 = 10 MPa
+      p.rate_beta = std::pow(10.0, 6.0 * p.rate_delta - 2.0);
+      iarg += 4;
     } else {
       error->all(FLERR, "Bond dem/concrete: unknown keyword {}", arg[iarg]);
     }

@@ -40,6 +40,10 @@ COEFFS = [
     ("bond_coeff 1 macro 30e9 0.2 3.5e6 10e6 20 30 4 rotation spin", "rotation must be free, blocked or mtl, got spin"),
     ("bond_coeff 1 macro 30e9 0.2 3.5e6 10e6 20 30 4 rotation mtl 1 -1 1 1", "rotation mtl coefficients must be >= 0, got -1"),
     ("bond_coeff 1 macro 30e9 0.2 3.5e6 10e6 20 30 4 colour red", "unknown keyword colour"),
+    ("bond_coeff 1 macro 30e9 0.2 3.5e6 10e6 20 30 4 rate 38e6 1e-5", "rate needs fc tau dif_max"),
+    ("bond_coeff 1 macro 30e9 0.2 3.5e6 10e6 20 30 4 rate -1 1e-5 6", "rate fc must be > 0, got -1"),
+    ("bond_coeff 1 macro 30e9 0.2 3.5e6 10e6 20 30 4 rate 38e6 0 6", "rate tau must be > 0, got 0"),
+    ("bond_coeff 1 macro 30e9 0.2 3.5e6 10e6 20 30 4 rate 38e6 1e-5 0.5", "rate dif_max must be >= 1, got 0.5"),
     ("bond_coeff 1 macro 30e9 0.2 3.5e6", "got 5 coefficients"),
 ]
 

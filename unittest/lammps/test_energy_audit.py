@@ -42,3 +42,52 @@ run 0
     assert links[3] > 100 and links[4] > 50   # links broke in tension and in shear
     assert e[-1, 2] > 0.05 * e0 and e[-1, 3] > 0 and e[-1, 4] > 0.05 * e0
     assert abs(e[-20:, 8].mean() - e0) / e0 < 3e-3
+
+
+def _violent_block(coeff):
+    """the block of the test above without shear failure (C0 1 GPa), undamped: returns the
+    energy series and the link counts"""
+    lmp = new_lammps()
+    commands(lmp, f"""
+variable nx index 7
+variable ny index 7
+variable nz index 7
+variable a index 0.01
+variable seed index 17
+include {EXAMPLES}/common/block.in
+include {EXAMPLES}/common/concrete.in
+bond_coeff 1 macro 30e9 0.2 3.5e6 1000e6 20 30 4 {coeff}
+create_links all all gamma 1.3 link * * 1
+variable vx atom 2.0*normal(0,1,21)
+variable vy atom 2.0*normal(0,1,22)
+variable vz atom 2.0*normal(0,1,23)
+velocity all set v_vx v_vy v_vz
+fix integ all nve/sphere
+fix dt all dem/timestep safety 0.1
+compute en all dem/energy
+compute links all dem/links
+run 0
+""")
+    series = []
+    for _ in range(300):
+        lmp.command("run 10 pre no post no")
+        series.append(lmp.numpy.extract_compute("en", 0, 1).copy())
+    links = lmp.numpy.extract_compute("links", 0, 1).copy()
+    lmp.close()
+    return np.array(series), links
+
+
+def test_audit_closes_with_rate_dependent_strength():
+    """The Malvar-Ross DIF changes T only while a link is elastic and freezes it from the elastic
+    limit on, so the fracture work is booked from a fixed envelope: the audit closes as tightly
+    as without it (measured 4e-5 with and 4e-4 without; the static run breaks about 1,270 links
+    in tension, whose abrupt force releases cost the integrator more; limit 2e-3). Strain rates
+    of about 200/s here raise T up to the cap: fewer links break, more soften."""
+    e_s, l_s = _violent_block("")
+    e_r, l_r = _violent_block("rate 38e6 1e-5 6")
+    for e in (e_s, e_r):
+        e0 = e[:20, 8].mean()
+        assert abs(e[-20:, 8].mean() - e0) / e0 < 2e-3
+    assert l_s[3] > 1000 and l_r[3] < 0.1 * l_s[3]    # the dynamic strength holds the links
+    assert l_r[1] > 500                                # ... which soften instead
+    assert e_r[-1, 2] > 0.05 * e_r[:20, 8].mean()      # and dissipate fracture energy

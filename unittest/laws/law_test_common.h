@@ -25,7 +25,7 @@ inline double surf() { return PI * R * R; }
 // Reference concrete (physics.md section 9 starting values). rs = 0.41667 (nu = 0.2, a = 2.5).
 inline ConcreteParams concrete_params()
 {
-  ConcreteParams p;
+  ConcreteParams p{};    // zero: no rate dependence
   p.E = 31.0e9;
   p.rs = 0.5 / 1.2;
   p.T = 3.5e6;

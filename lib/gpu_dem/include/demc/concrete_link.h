@@ -28,6 +28,12 @@ struct ConcreteParams {
   int coupling;       // 1: cohesion decreases with tensile damage, C = C0 (1 - d)
   int rotation;       // RotationMode
   double beta_r, eta_r, beta_tw, eta_tw;  // MTL: k_r = beta_r Ks Ri Rj, |M_r| <= eta_r min(R) |Fn|
+  // strain-rate dependent tensile strength (physics.md section 7, Malvar-Ross DIF); off: rate 0
+  int rate;           // 1: T_d = T DIF(filtered local tensile strain rate)
+  double rate_delta;  // Malvar-Ross exponent delta = 1 / (1 + 8 f_c / 10 MPa)
+  double rate_beta;   // Malvar-Ross beta = 10^(6 delta - 2)
+  double rate_tau;    // time constant of the strain-rate filter [s]
+  double dif_max;     // cap of the DIF
 };
 
 // Per-link state, stored as bond history; field 0 must be D0 (BondBPM convention).
@@ -39,8 +45,10 @@ struct LinkState {
   vec3 Fs;        // shear force on j [N]
   vec3 Mr;        // rolling moment on j (MTL) [N m]
   double Mt;      // twisting moment on j about n (MTL) [N m]
+  double rate;    // filtered tensile strain rate of the link [1/s] (rate dependence only)
+  double dif;     // dynamic increase factor of T in force (1 without rate dependence)
 };
-constexpr int LINK_STATE_SIZE = 11;
+constexpr int LINK_STATE_SIZE = 13;
 
 struct LinkResult {
   vec3 F;             // force on j (on i: -F)
@@ -60,6 +68,31 @@ struct LinkResult {
 };
 
 DEMC_HD double link_kn(const ConcreteParams &p, double S, double D0) { return p.E * S / D0; }
+
+// Malvar-Ross tensile DIF at strain rate r [1/s] (reference rate 1e-6/s, slope change at 1/s),
+// capped at dif_max; 1 at and below the reference rate
+DEMC_HD double malvar_ross_dif(const ConcreteParams &p, double r)
+{
+  const double rs = 1.0e-6;
+  if (!(r > rs)) return 1.0;
+  const double d = r <= 1.0 ? det_pow(r / rs, p.rate_delta) : p.rate_beta * det_pow(r / rs, 1.0 / 3.0);
+  return d < p.dif_max ? d : p.dif_max;
+}
+
+// The rate dependence's state update, before the step's tensile law: the filtered strain rate,
+// and the DIF, which follows it only while the link is elastic; it never drops below what keeps
+// the largest opening reached elastic, so a softening link's envelope (and the energy booked
+// from it) never changes
+DEMC_HD void update_link_rate(const ConcreteParams &p, LinkState &s, double vn, double dt)
+{
+  const double a = dt / (p.rate_tau + dt);    // first-order filter, stable for any dt
+  s.rate += a * (vn / s.D0 - s.rate);
+  const double dif_el = s.dmax * p.E / (p.T * s.D0);    // DIF at which dmax is the elastic limit
+  if (dif_el > s.dif) return;                           // softening: frozen
+  const double d = malvar_ross_dif(p, s.rate);
+  const double keep = dif_el * (1.0 + 1e-12);    // dmax strictly elastic despite rounding
+  s.dif = d > keep ? d : keep;
+}
 
 // Tensile force magnitude on the softening envelope at opening delta (>= 0).
 DEMC_HD double tension_envelope(double Kn, double Ft, double zeta, double delta)
@@ -96,7 +129,7 @@ DEMC_HD double link_fracture_energy(const ConcreteParams &p, double S, double D0
 DEMC_HD int concrete_link_class(const ConcreteParams &p, const LinkState &s)
 {
   if (s.status == LINK_REMNANT) return CLASS_REMNANT;
-  return s.dmax > p.T / p.E * s.D0 ? CLASS_SOFTENING : CLASS_INTACT;
+  return s.dmax > p.T * s.dif / p.E * s.D0 ? CLASS_SOFTENING : CLASS_INTACT;
 }
 
 DEMC_HD void link_init(LinkState &s, double D0, double S)
@@ -108,6 +141,8 @@ DEMC_HD void link_init(LinkState &s, double D0, double S)
   s.Fs = vec3{0.0, 0.0, 0.0};
   s.Mr = vec3{0.0, 0.0, 0.0};
   s.Mt = 0.0;
+  s.rate = 0.0;
+  s.dif = 1.0;
 }
 
 // One time step of a concrete link: updates the state and returns forces, torques, stiffnesses,
@@ -146,7 +181,8 @@ DEMC_HD LinkResult concrete_link_step(const ConcreteParams &p, PairKin k, LinkSt
   double e_norm = 0.0;    // elastic energy of the normal spring after the step
 
   if (s.status == LINK_INTACT) {
-    const double Ft = p.T * s.S;
+    if (p.rate && dt > 0.0) update_link_rate(p, s, g.vn, dt);
+    const double Ft = p.T * s.dif * s.S;
     const double del_el = Ft / Kn;
     const double del_r = del_el * (1.0 + p.zeta);
     // the softening bookkeeping only matters once the elastic limit has been passed
