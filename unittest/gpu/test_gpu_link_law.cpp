@@ -19,9 +19,19 @@ struct Rng {
   double u(double a, double b) { return std::uniform_real_distribution<double>(a, b)(g); }
 };
 
+constexpr int RATE = 3;    // test parameter: free rotation with the strain-rate dependent T
+
 demc::ConcreteParams params(int rotation)
 {
   demc::ConcreteParams p{};
+  if (rotation == RATE) {
+    rotation = demc::ROT_FREE;
+    p.rate = 1;
+    p.rate_delta = 1.0 / (1.0 + 8.0 * 38.0e6 / 10.0e6);
+    p.rate_beta = std::pow(10.0, 6.0 * p.rate_delta - 2.0);
+    p.rate_tau = 2e-6;
+    p.dif_max = 6.0;
+  }
   p.E = 28e9;
   p.rs = 0.42;
   p.T = 3.5e6;
@@ -41,7 +51,8 @@ demc::ConcreteParams params(int rotation)
 
 // random but physically plausible links: openings from compression to beyond rupture,
 // shear history of all sizes, softening and remnant states
-void make_links(int n, std::vector<demc::PairKin> &kin, std::vector<demc::LinkState> &st)
+void make_links(int n, std::vector<demc::PairKin> &kin, std::vector<demc::LinkState> &st,
+                bool rate)
 {
   Rng r;
   kin.resize(n);
@@ -68,6 +79,10 @@ void make_links(int n, std::vector<demc::PairKin> &kin, std::vector<demc::LinkSt
     st[i].Fs = r.u(0, 2000.0) * t;
     st[i].Mr = r.u(0, 2.0) * t;
     st[i].Mt = r.u(-1, 1);
+    if (rate) {    // rates from closing to 1000/s, DIFs from static to 4
+      st[i].rate = r.u(-100, 1000);
+      st[i].dif = r.u(1, 4);
+    }
   }
 }
 
@@ -90,7 +105,7 @@ TEST_P(GpuLinkLaw, SameResultsAsCpu)
   const demc::ConcreteParams p = params(GetParam());
   std::vector<demc::PairKin> kin;
   std::vector<demc::LinkState> cpu_state, gpu_state;
-  make_links(n, kin, cpu_state);
+  make_links(n, kin, cpu_state, GetParam() == RATE);
   gpu_state = cpu_state;
   std::vector<demc::LinkResult> cpu(n), gpu(n);
   for (int i = 0; i < n; i++) cpu[i] = demc::concrete_link_step(p, kin[i], cpu_state[i], dt);
@@ -106,11 +121,13 @@ TEST_P(GpuLinkLaw, SameResultsAsCpu)
     ASSERT_EQ(cpu[i].removed, gpu[i].removed) << "link " << i;
     events[cpu[i].event]++;
     const double a[] = {cpu[i].F.x, cpu[i].F.y, cpu[i].F.z, cpu[i].Ti.x, cpu[i].Tj.z, cpu[i].e_el,
-                        cpu[i].w_frac, cpu[i].w_fric, cpu_state[i].Fs.x, cpu_state[i].dmax, cpu_state[i].Mt};
+                        cpu[i].w_frac, cpu[i].w_fric, cpu_state[i].Fs.x, cpu_state[i].dmax, cpu_state[i].Mt,
+                        cpu_state[i].rate, cpu_state[i].dif};
     const double b[] = {gpu[i].F.x, gpu[i].F.y, gpu[i].F.z, gpu[i].Ti.x, gpu[i].Tj.z, gpu[i].e_el,
-                        gpu[i].w_frac, gpu[i].w_fric, gpu_state[i].Fs.x, gpu_state[i].dmax, gpu_state[i].Mt};
+                        gpu[i].w_frac, gpu[i].w_fric, gpu_state[i].Fs.x, gpu_state[i].dmax, gpu_state[i].Mt,
+                        gpu_state[i].rate, gpu_state[i].dif};
     bool same = true;
-    for (int k = 0; k < 11; k++) {
+    for (int k = 0; k < 13; k++) {
       worst = std::fmax(worst, rel(a[k], b[k]));
       same = same && a[k] == b[k];
     }
@@ -128,7 +145,7 @@ TEST_P(GpuLinkLaw, SameResultsAsCpu)
 }
 
 INSTANTIATE_TEST_SUITE_P(Rotation, GpuLinkLaw,
-                         ::testing::Values(demc::ROT_FREE, demc::ROT_BLOCKED, demc::ROT_MTL));
+                         ::testing::Values(demc::ROT_FREE, demc::ROT_BLOCKED, demc::ROT_MTL, RATE));
 
 TEST(GpuDevice, ReportsDevicesOrWhyNot)
 {
