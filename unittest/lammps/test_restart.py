@@ -1,12 +1,15 @@
 """A run continued from a restart file repeats the uninterrupted run (same rank count) to the
 last printed digit (thermo printed with 17 significant digits): links, their history, contact
-history, damping signs, the adaptive step and all dissipated-energy accumulators are restored."""
+history (with the rate-dependent strength's filtered rate and DIF), damping signs, the adaptive
+step and all dissipated-energy accumulators are restored."""
 import numpy as np
+import pytest
 from restart_case import split_vs_whole
 
 
-def test_restart_continues_bit_for_bit(tmp_path):
-    (names, whole), (names2, second) = split_vs_whole(str(tmp_path), 1)
+@pytest.mark.parametrize("rate", ["no", "yes"])
+def test_restart_continues_bit_for_bit(tmp_path, rate):
+    (names, whole), (names2, second) = split_vs_whole(str(tmp_path), 1, rate=rate)
     assert names == names2
     # the continued run's rows (steps 500..1000) equal the uninterrupted ones exactly
     rows = {int(r[0]): r for r in whole}
