@@ -52,6 +52,35 @@ Pull pull(const ConcreteParams &p, double v, double dt, int kmax)
   return out;
 }
 
+// a link opened along x at velocity v (steps of v dt) while the next step stays within target,
+// then held at rest for hold steps; returns the opening reached, the fracture work and the
+// last result
+struct Held {
+  double open = 0.0, wfrac = 0.0;
+  LinkResult last{};
+};
+Held open_then_hold(const ConcreteParams &p, LinkState &s, double v, double dt, double target,
+                    int hold)
+{
+  Held o;
+  link_init(s, D0, surf());
+  PairKin k = pair_at_rest(vec3{D0, 0.0, 0.0});
+  k.vi = vec3{-0.5 * v, 0.0, 0.0};
+  k.vj = vec3{0.5 * v, 0.0, 0.0};
+  while (o.open + v * dt <= target) {
+    o.open += v * dt;
+    k.d = vec3{D0 + o.open, 0.0, 0.0};
+    o.last = concrete_link_step(p, k, s, dt);
+    o.wfrac += o.last.w_frac;
+  }
+  k.vi = k.vj = vec3{0.0, 0.0, 0.0};
+  for (int step = 0; step < hold; step++) {
+    o.last = concrete_link_step(p, k, s, dt);
+    o.wfrac += o.last.w_frac;
+  }
+  return o;
+}
+
 }    // namespace
 
 TEST(ConcreteRate, MalvarRossCurve)
@@ -119,22 +148,14 @@ TEST(ConcreteRate, DifFollowsTheRateOnlyWhileElastic)
   const double S = surf(), Kn = link_kn(p, S, D0);
   const double dif = malvar_ross_dif(p, rate);
   LinkState s;
-  link_init(s, D0, S);
-  PairKin k = pair_at_rest(vec3{D0, 0.0, 0.0});
-  // open fast to 3x the static elastic limit (half the dynamic one), then hold
+  // open fast to 3x the static elastic limit (half the dynamic one)
   const double target = 3.0 * p.T * D0 / p.E;
-  double open = 0.0;
-  k.vi = vec3{-0.5 * v, 0.0, 0.0};
-  k.vj = vec3{0.5 * v, 0.0, 0.0};
-  while (open + v * dt <= target) {
-    open += v * dt;
-    k.d = vec3{D0 + open, 0.0, 0.0};
-    concrete_link_step(p, k, s, dt);
-  }
+  open_then_hold(p, s, v, dt, target, 0);
   EXPECT_NEAR(s.dif, dif, 1e-6 * dif);
-  k.vi = k.vj = vec3{0.0, 0.0, 0.0};
-  LinkResult r{};
-  for (int step = 0; step < 2000; step++) r = concrete_link_step(p, k, s, dt);
+  // then hold
+  const Held h = open_then_hold(p, s, v, dt, target, 2000);
+  const double open = h.open;
+  const LinkResult &r = h.last;
   // at rest the DIF falls, but not below what keeps the opening reached elastic: no damage
   const double dif_el = s.dmax * p.E / (p.T * D0);
   EXPECT_NEAR(dif_el, 3.0, 5e-3);    // the last increment stops short of the target
@@ -166,21 +187,11 @@ TEST(ConcreteRate, SofteningLinkKeepsItsEnvelope)
   const double S = surf(), Kn = link_kn(p, S, D0);
   const double dif = malvar_ross_dif(p, rate);
   LinkState s;
-  link_init(s, D0, S);
-  PairKin k = pair_at_rest(vec3{D0, 0.0, 0.0});
   const double target = 2.0 * dif * p.T * D0 / p.E;    // twice the dynamic elastic limit
-  double open = 0.0, wfrac = 0.0;
-  k.vi = vec3{-0.5 * v, 0.0, 0.0};
-  k.vj = vec3{0.5 * v, 0.0, 0.0};
-  while (open + v * dt <= target) {
-    open += v * dt;
-    k.d = vec3{D0 + open, 0.0, 0.0};
-    wfrac += concrete_link_step(p, k, s, dt).w_frac;
-  }
+  open_then_hold(p, s, v, dt, target, 0);
   const double dif_soft = s.dif;
   ASSERT_EQ(concrete_link_class(p, s), CLASS_SOFTENING);
-  k.vi = k.vj = vec3{0.0, 0.0, 0.0};
-  for (int step = 0; step < 2000; step++) wfrac += concrete_link_step(p, k, s, dt).w_frac;
+  const double wfrac = open_then_hold(p, s, v, dt, target, 2000).wfrac;
   EXPECT_LT(s.rate, 1e-6 * rate) << "the filtered rate decayed";
   EXPECT_EQ(s.dif, dif_soft);
   const double Ftd = p.T * dif_soft * S;
