@@ -8,9 +8,9 @@ import pytest
 from restart_case import split_vs_whole
 
 
-@pytest.mark.parametrize("nprocs", [2, 4])
-def test_restart_on_ranks(tmp_path, nprocs):
-    (names, whole), (_, second) = split_vs_whole(str(tmp_path), nprocs)
+@pytest.mark.parametrize("nprocs,rate", [(2, "no"), (4, "no"), (2, "yes")])
+def test_restart_on_ranks(tmp_path, nprocs, rate):
+    (names, whole), (_, second) = split_vs_whole(str(tmp_path), nprocs, rate=rate)
     rows = {int(r[0]): r for r in whole}
     for r in second:
         ref = rows[int(r[0])]
