@@ -537,14 +537,26 @@ void VerletDEMGPU::read_device_diagnostics(DeviceDiag &dd)
   }
 }
 
+void VerletDEMGPU::ForcesByTag::restore(Atom *atom) const
+{
+  for (std::size_t k = 0; k < tag.size(); k++) {
+    const int i = atom->map(tag[k]);
+    if (i < 0 || i >= atom->nlocal) continue;    // migrated (several ranks re-neighbour only before forces)
+    for (int w = 0; w < 3; w++) {
+      atom->f[i][w] = f[3 * k + w];
+      atom->torque[i][w] = t[3 * k + w];
+    }
+  }
+}
+
 // the forces of this step before the device's fix operations (setforce / freeze report them)
 void VerletDEMGPU::keep_raw_forces()
 {
   const std::size_t n3 = 3 * (std::size_t) (atom->nlocal + atom->nghost);
-  raw_f.resize(n3);
-  raw_t.resize(n3);
-  engine->download_forces(raw_f.data(), raw_t.data(), nullptr, nullptr);
-  raw_tag.assign(atom->tag, atom->tag + atom->nlocal);    // a handover may reorder the DEs
+  raw.f.resize(n3);
+  raw.t.resize(n3);
+  engine->download_forces(raw.f.data(), raw.t.data(), nullptr, nullptr);
+  raw.tag.assign(atom->tag, atom->tag + atom->nlocal);    // a handover may reorder the DEs
 }
 
 // what LAMMPS's computes and outputs read besides the state: link and contact counts and
@@ -552,7 +564,7 @@ void VerletDEMGPU::keep_raw_forces()
 // (eflag/vflag: pe, press, ...) or setforce / freeze need the forces before them and the
 // device's were not kept, the styles' own re-evaluation on the host; fix outputs; the forces
 // left in atom->f are the device's
-void VerletDEMGPU::diagnostic_pass(bool host_eval, const DeviceDiag &dd, bool raw_ok)
+void VerletDEMGPU::diagnostic_pass(bool host_eval, const DeviceDiag &dd, bool raw_kept)
 {
   if (host_eval) {
     update->setupflag = 1;    // the styles rebuild forces without advancing any history
@@ -565,18 +577,8 @@ void VerletDEMGPU::diagnostic_pass(bool host_eval, const DeviceDiag &dd, bool ra
     if (links) links->set_device_diagnostics(dd.counts, dd.link_energy);
     if (contacts) contacts->set_device_diagnostics(dd.contacts, dd.contact_energy);
   }
-  if (raw_ok) {
-    // the step's own forces (a host re-evaluation sees the end-of-step velocities instead)
-    double **f = atom->f, **t = atom->torque;
-    for (std::size_t k = 0; k < raw_tag.size(); k++) {
-      const int i = atom->map(raw_tag[k]);
-      if (i < 0 || i >= atom->nlocal) continue;
-      for (int w = 0; w < 3; w++) {
-        f[i][w] = raw_f[3 * k + w];
-        t[i][w] = raw_t[3 * k + w];
-      }
-    }
-  }
+  // the step's own forces (a host re-evaluation sees the end-of-step velocities instead)
+  if (raw_kept) raw.restore(atom);
   for (auto &fix : diag_fixes) fix->post_force(vflag);
   try {
     engine->download_forces(atom->f[0], atom->torque[0], nullptr, nullptr);
@@ -621,11 +623,16 @@ void VerletDEMGPU::to_device()
 
 // LAMMPS's clock as the device advanced it (adaptive step): the bookkeeping of fix
 // dem/timestep's change_dt, whose Update::update_time the device did at each change
-void VerletDEMGPU::apply_clock(const gpu_dem::StepStatus &st)
+void VerletDEMGPU::check_step(const gpu_dem::StepStatus &st)
 {
   if (st.ntimestep != update->ntimestep)
     error->one(FLERR, "Run style verlet/gpu: the device is at step {} and LAMMPS at step {}",
                st.ntimestep, update->ntimestep);
+}
+
+void VerletDEMGPU::apply_clock(const gpu_dem::StepStatus &st)
+{
+  check_step(st);
   update->atime = st.atime;
   update->atimestep = st.atimestep;
   if (st.dt != update->dt) {
@@ -643,9 +650,7 @@ void VerletDEMGPU::apply_clock(const gpu_dem::StepStatus &st)
 // device that found another one takes the agreed clock before the next step starts
 void VerletDEMGPU::agree_clock(const gpu_dem::StepStatus &st)
 {
-  if (st.ntimestep != update->ntimestep)
-    error->one(FLERR, "Run style verlet/gpu: the device is at step {} and LAMMPS at step {}",
-               st.ntimestep, update->ntimestep);
+  check_step(st);
   // a device whose DEs are all in free flight kept the step: it does not vote (as the CPU
   // fix keeps the step only where the global critical time is free flight)
   double mine = fix_dt && st.tc >= 1.0e299 ? 1.0e300 : st.dt, dt = mine;
@@ -709,13 +714,12 @@ void VerletDEMGPU::reneighbor()
   // the forces of the last step start the next one (the first half kick) but are not moved by
   // migration or sorting (AtomVec::copy): kept by atom ID across them
   const int nold = atom->nlocal;
-  std::vector<tagint> ftag(atom->tag, atom->tag + nold);
-  std::vector<double> fkeep(6 * (std::size_t) nold);
-  for (int i = 0; i < nold; i++)
-    for (int w = 0; w < 3; w++) {
-      fkeep[6 * i + w] = atom->f[i][w];
-      fkeep[6 * i + 3 + w] = atom->torque[i][w];
-    }
+  ForcesByTag kept;
+  kept.tag.assign(atom->tag, atom->tag + nold);
+  if (nold) {
+    kept.f.assign(atom->f[0], atom->f[0] + 3 * (std::size_t) nold);
+    kept.t.assign(atom->torque[0], atom->torque[0] + 3 * (std::size_t) nold);
+  }
   if (modify->n_pre_exchange) modify->pre_exchange();
   domain->pbc();
   if (domain->box_change) {
@@ -726,14 +730,7 @@ void VerletDEMGPU::reneighbor()
   comm->exchange();
   if (sortflag && update->ntimestep >= atom->nextsort) atom->sort();
   comm->borders();
-  for (int k = 0; k < nold; k++) {
-    const int i = atom->map(ftag[k]);
-    if (i < 0 || i >= atom->nlocal) continue;    // migrated (several ranks re-neighbour only before forces)
-    for (int w = 0; w < 3; w++) {
-      atom->f[i][w] = fkeep[6 * k + w];
-      atom->torque[i][w] = fkeep[6 * k + 3 + w];
-    }
-  }
+  kept.restore(atom);
   if (modify->n_pre_neighbor) modify->pre_neighbor();
   neighbor->build(1);
   if (modify->n_post_neighbor) modify->post_neighbor();
@@ -783,13 +780,12 @@ void VerletDEMGPU::device_rebuild()
   } catch (std::exception &e) {
     error->one(FLERR, "Run style verlet/gpu: {}", e.what());
   }
-  if (nc == -1)
-    error->one(FLERR, "Run style verlet/gpu: DE {} has more than 64 contact candidates within "
-               "its radius sum plus the neighbor skin {}; use a smaller skin or package gpu neigh no",
-               atom->tag[bad], neighbor->skin);
-  if (nc == -2)
-    error->one(FLERR, "Run style verlet/gpu: DE {} has a non-finite or runaway position",
-               atom->tag[bad]);
+  if (nc < 0) {    // the search's errors, reported as the step's status reports them
+    gpu_dem::StepStatus st{};
+    st.error = nc == -1 ? 3 : 4;
+    st.error_index = bad;
+    check_status(st);
+  }
   neighbor->ago = 0;
   neighbor->ncalls++;
   neighbor->lastcall = update->ntimestep;
@@ -839,11 +835,21 @@ void VerletDEMGPU::check_status(const gpu_dem::StepStatus &st)
     error->one(FLERR, "Fix dem/timestep: the stable time step fell below min (set by DE {})",
                atom->tag[st.error_index]);
   if (st.error == 3)
-    error->one(FLERR, "Run style verlet/gpu: DE {} has more than 64 contact candidates",
-               atom->tag[st.error_index]);
+    error->one(FLERR, "Run style verlet/gpu: DE {} has more than 64 contact candidates within "
+               "its radius sum plus the neighbor skin {}; use a smaller skin or package gpu neigh no",
+               atom->tag[st.error_index], neighbor->skin);
   if (st.error == 4)
     error->one(FLERR, "Run style verlet/gpu: DE {} has a non-finite or runaway position",
                atom->tag[st.error_index]);
+}
+
+// the device's status after the queued work (waits for it), its errors stopped as LAMMPS errors
+gpu_dem::StepStatus VerletDEMGPU::read_status()
+{
+  const gpu_dem::StepStatus st = engine->status();
+  timer->stamp(Timer::PAIR);
+  check_status(st);
+  return st;
 }
 
 // what the host must see at the end of step n: the whole state (output, host end_of_step
@@ -882,9 +888,7 @@ void VerletDEMGPU::run(int n)
       const bool due = !forced && check_due();
       bool host_build = forced, device_build = false;
       if (forced || due || clock_every_step) {
-        st = engine->status();
-        timer->stamp(Timer::PAIR);
-        check_status(st);
+        st = read_status();
         apply_clock(st);
         drain_events(st);
         if (due) {
@@ -914,15 +918,11 @@ void VerletDEMGPU::run(int n)
       timer->stamp();
       int sync = sync_step(ntimestep);
       // a synchronised step with setforce / freeze: the forces before them are kept
-      const bool raw = raw_wanted && sync == SYNC_FULL;
-      if (ghosts) {
+      const bool raw_kept = raw_wanted && sync == SYNC_FULL;
+      if (ghosts || raw_kept) {    // the force phase split where the host steps in
         engine->compute_forces();
-        reverse_ghost_forces();
-        if (raw) keep_raw_forces();
-        engine->finish_step();
-      } else if (raw) {
-        engine->compute_forces();
-        keep_raw_forces();
+        if (ghosts) reverse_ghost_forces();
+        if (raw_kept) keep_raw_forces();
         engine->finish_step();
       } else {
         engine->forces_and_finish();
@@ -934,9 +934,7 @@ void VerletDEMGPU::run(int n)
         sync = SYNC_FULL;
       }
       if (ghosts) {    // every step: the ranks agree on the next step size first
-        st = engine->status();
-        timer->stamp(Timer::PAIR);
-        check_status(st);
+        st = read_status();
         agree_clock(st);
         drain_events(st);
       }
@@ -947,9 +945,7 @@ void VerletDEMGPU::run(int n)
         continue;
       }
       if (!ghosts) {
-        st = engine->status();
-        timer->stamp(Timer::PAIR);
-        check_status(st);
+        st = read_status();
         apply_clock(st);
       }
 
@@ -971,8 +967,8 @@ void VerletDEMGPU::run(int n)
       tagint who = st.tc_index >= 0 && st.tc_index < atom->nlocal ? atom->tag[st.tc_index] : 0;
       const bool handover =
           device_rebuilt && (eflag || vflag || ntimestep == update->laststep || stop);
-      const bool raw_ok = raw;    // kept by atom ID, so a handover's reordering is harmless
-      const bool host_eval = eflag || vflag || (raw_wanted && !raw_ok);
+      // without the kept forces (a timeout's step) setforce / freeze need the host's
+      const bool host_eval = eflag || vflag || (raw_wanted && !raw_kept);
       DeviceDiag dd{};
       if (!host_eval) read_device_diagnostics(dd);
       if (handover) {
@@ -981,7 +977,7 @@ void VerletDEMGPU::run(int n)
       } else {
         sync_host();
       }
-      diagnostic_pass(host_eval, dd, raw_ok);
+      diagnostic_pass(host_eval, dd, raw_kept);
       if (fix_dt) {
         double tc = st.tc, all;
         tagint whoall;

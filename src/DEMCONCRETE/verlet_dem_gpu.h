@@ -63,8 +63,14 @@ class VerletDEMGPU : public Verlet {
   class Fix *fix_special;
   std::vector<class Fix *> diag_fixes;    // gravity / setforce / freeze: re-run for outputs
   bool raw_wanted;    // setforce / freeze report the force before them: keep the raw forces
-  std::vector<double> raw_f, raw_t;    // the device's forces before its fix operations
-  std::vector<tagint> raw_tag;         // their DEs
+  // forces and torques of owned DEs kept by atom ID, so that a reordering of the DEs
+  // (migration, sorting) between keeping and restoring them is harmless
+  struct ForcesByTag {
+    std::vector<tagint> tag;
+    std::vector<double> f, t;    // 3 per DE, in the order of tag
+    void restore(class Atom *atom) const;
+  };
+  ForcesByTag raw;    // the device's forces before its fix operations (synchronised steps)
   std::vector<HostFix> host_fixes;
   int acc_index, sign_index;
   bool ghosts;    // ghost DEs exist: forward/reverse communication through the host
@@ -84,8 +90,10 @@ class VerletDEMGPU : public Verlet {
     double counts[3], link_energy, contacts, contact_energy;
   };
   void read_device_diagnostics(DeviceDiag &dd);
-  void diagnostic_pass(bool host_eval, const DeviceDiag &dd, bool raw_ok);
+  void diagnostic_pass(bool host_eval, const DeviceDiag &dd, bool raw_kept);
   void keep_raw_forces();
+  gpu_dem::StepStatus read_status();
+  void check_step(const gpu_dem::StepStatus &st);
   void drain_events(const gpu_dem::StepStatus &st);
   bool forced_reneighbor();
   bool check_due();

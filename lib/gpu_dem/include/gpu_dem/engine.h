@@ -62,7 +62,8 @@ struct StepStatus {
   double tc;         // critical time of the last evaluation
   int tc_index;      // DE (local index) that set it, -1 if none
   int reneighbor;    // 1: some DE moved beyond the trigger since the lists were built
-  int error;         // 0 ok, 1 negative/NaN stiffness at DE error_index, 2 dt below min
+  int error;         // 0 ok, 1 negative/NaN stiffness at DE error_index, 2 dt below min,
+                     // 3 more than 64 contact candidates, 4 non-finite position
   int error_index;
   int nevents;       // events waiting (download_events)
   double atime;      // the clock (Update::atime, atimestep, ntimestep) as the device keeps it
@@ -122,8 +123,8 @@ class Engine {
   void forces_and_finish();
   // contact candidates of the current positions found on the device (hashed uniform grid,
   // radix sort, cell table, half search with duplicates removed), the contact history of the
-  // old list carried over; only for nall == nlocal. Returns the candidate count, or -1 with
-  // bad_index set if a DE has more than 64 candidates.
+  // old list carried over; only for nall == nlocal. Returns the candidate count, or, with
+  // bad_index set, -1 if a DE has more than 64 candidates and -2 if a position is not finite.
   int rebuild_contacts(int &bad_index);
   // the current candidates (after device rebuilds): pairs a < b (local indices), history
   void download_contact_list(std::vector<int> &a, std::vector<int> &b, std::vector<double> &fs,
