@@ -27,8 +27,11 @@ the adaptive step grows once the slab is broken up, so a run may simulate more t
 
 Writes OUT/ballistic.json (runs, bracket, fit), OUT/ballistic.png (matplotlib, skipped with a
 message without it) and one folder per run, OUT/v<speed>/: log.lammps, lmp.out and results/
-(in.slab's outputs and summarize.py's summary.json). With --parallel K > 1, a run of no step
-comes first, alone, so that the input's specimen cache is built before runs share it."""
+(in.slab's outputs and summarize.py's summary.json) and run.json, written once the run and its
+summary are complete. With --resume, a speed whose folder has a run.json of the same input and
+variables is not run again: its summary is read back (an interrupted bisection goes on where it
+stopped). With --parallel K > 1, a run of no step comes first, alone, so that the input's
+specimen cache is built before runs share it."""
 import argparse
 import importlib.util
 import json
@@ -284,7 +287,7 @@ class SlabRunner:
     relative paths point), then summarizes each run with summarize.py."""
 
     def __init__(self, input_path, lmp, out, time_s, variables=(), np_=1, mpiexec=None, parallel=1,
-                 report=False, log=print, lmp_args=()):
+                 report=False, log=print, lmp_args=(), resume=False):
         self.input = os.path.abspath(input_path)
         self.cwd = os.path.dirname(self.input)
         self.lmp = lmp
@@ -296,6 +299,7 @@ class SlabRunner:
         self.mpiexec = shlex.split(mpiexec) if mpiexec else ["mpiexec"]
         self.parallel = parallel
         self.report = report
+        self.resume = resume
         self.log = log
         self.summarizer = load_summarizer(self.input)
         self.prepared = False
@@ -337,19 +341,36 @@ class SlabRunner:
         shutil.rmtree(os.path.join(folder, "results"), ignore_errors=True)
         self.prepared = True
 
+    @staticmethod
+    def run_key(cmd, folder):
+        """What a finished run must share with a new one to be reused by --resume: the input and
+        its variables (the command from -in on, the run's own folder written as <run>), not the
+        launcher, the binary or its accelerator arguments."""
+        return " ".join(cmd[cmd.index("-in"):]).replace(folder, "<run>")
+
     def run_one(self, v0):
         folder = self.folder(v0)
         res = os.path.join(folder, "results")
-        if os.path.isdir(res):
-            shutil.rmtree(res)
         cmd = self.command(v0, res)
-        wall = self._lmp(cmd, folder)
-        if self.report:
-            s = self.summarizer.main(res, vtk=False)
+        done = os.path.join(folder, "run.json")    # written once a run and its summary are complete
+        old = json.load(open(done)) if self.resume and os.path.isfile(done) else None
+        if old is not None and old.get("key") == self.run_key(cmd, folder):
+            s = json.load(open(os.path.join(res, "summary.json")))
+            wall, reused = old.get("wall_s"), True
         else:
-            s = self.summarizer.summarize(res)[0]
-            with open(os.path.join(res, "summary.json"), "w") as f:
-                json.dump(s, f, indent=1)
+            if old is not None:
+                self.log(f"  v0 {v0:g} m/s: {done} is of another input or variables, run again")
+            if os.path.isdir(res):
+                shutil.rmtree(res)
+            wall, reused = self._lmp(cmd, folder), False
+            if self.report:
+                s = self.summarizer.main(res, vtk=False)
+            else:
+                s = self.summarizer.summarize(res)[0]
+                with open(os.path.join(res, "summary.json"), "w") as f:
+                    json.dump(s, f, indent=1)
+            with open(done, "w") as f:
+                json.dump({"key": self.run_key(cmd, folder), "wall_s": wall}, f, indent=1)
         from .io import read_timeseries
         ts = read_timeseries(os.path.join(res, "timeseries.csv"))
         state, settled, change = classify(s, ts, v0)
@@ -377,13 +398,15 @@ class SlabRunner:
             "time_s": s["time_s"],
             "steps": s["steps"],
             "wall_s": wall,
+            "reused": reused,
             "results": res,
             "command": " ".join(shlex.quote(c) for c in cmd),
         }
-        self.log(f"  v0 {v0:g} m/s: {state}"
+        self.log(f"  v0 {v0:g} m/s: {'(reused) ' if reused else ''}{state}"
                  + (f" by the {rec['perforated_by']}" if rec["perforated"] else "")
                  + f", impactor {vz:+.2f} m/s" + ("" if settled else " (still changing)")
-                 + f", plug {mp:.2f} kg; {s['time_s'] * 1e3:.2f} ms in {wall:.0f} s")
+                 + f", plug {mp:.2f} kg; {s['time_s'] * 1e3:.2f} ms"
+                 + (f" in {wall:.0f} s" if wall is not None else ""))
         return rec
 
     def __call__(self, speeds):
@@ -460,7 +483,7 @@ def table(records):
         lines.append(f"{r['v0']:9.4g} {r['state']:>12} {r['perforated_by'] or '-':>8} "
                      f"{r['impactor_residual_velocity_m_s']:12.2f} {'yes' if r['residual_settled'] else 'no':>7} "
                      f"{r['plug_mass_kg']:9.2f} {_f(r['plug_velocity_m_s'], '12.2f'):>12} "
-                     f"{r['time_s'] * 1e3:7.2f} {r['wall_s']:8.0f}")
+                     f"{r['time_s'] * 1e3:7.2f} {_f(r['wall_s'], '8.0f'):>8}")
     return "\n".join(lines)
 
 
@@ -570,6 +593,9 @@ def main(argv=None):
                     help="simulated time per run (s, default 0.02): long enough for the impactor to "
                          "leave the slab or stop")
     ap.add_argument("--report", action="store_true", help="full summarize.py report (pictures) of every run")
+    ap.add_argument("--resume", action="store_true",
+                    help="reuse the finished runs in OUT (OUT/v<speed>/run.json) made with the same "
+                         "input and variables, instead of running them again")
     ap.add_argument("--out", default="ballistic", help="output folder (default ./ballistic)")
     a = ap.parse_args(argv)
 
@@ -609,7 +635,8 @@ def main(argv=None):
         print(f"[{time.time() - t0:6.0f} s] {s}", flush=True)
 
     runner = SlabRunner(a.input, lmp, a.out, a.time, variables, np_=a.np, mpiexec=a.mpiexec,
-                        parallel=parallel, report=a.report, log=log, lmp_args=shlex.split(a.lmp_args))
+                        parallel=parallel, report=a.report, log=log, lmp_args=shlex.split(a.lmp_args),
+                        resume=a.resume)
     records = find_ballistic_limit(runner, a.speeds, max_runs=a.max_runs, parallel=parallel, tol=a.tol, log=log)
     result = analyse(records)
     lo, hi = result["v_bl_bracket_m_s"]

@@ -308,6 +308,34 @@ def test_runs_at_once_through_a_stand_in_lmp(e2e, tmp_path):
     shutil.rmtree(tmp_path / "o")
 
 
+def test_resume_reuses_finished_runs_of_the_same_input(e2e, tmp_path):
+    """--resume: a speed whose folder holds a finished run (run.json) of the same input and
+    variables is read back, not run; another variable value runs again."""
+    out, _, doc = e2e
+    table = {f"{r['v0']:g}": r["results"] for r in doc["runs"]}
+    (tmp_path / "table.json").write_text(json.dumps(table))
+    events = tmp_path / "events"
+    fake = tmp_path / "lmp"
+    fake.write_text(STAND_IN.format(python=sys.executable, events=str(events), table=str(tmp_path / "table.json")))
+    fake.chmod(fake.stat().st_mode | stat.S_IXUSR)
+    o = str(tmp_path / "o")
+    args = ["--input", INPUT, "--lmp", str(fake), "--speeds", str(LOW), str(HIGH), "--max-runs", "2",
+            "--time", str(TIME), "--out", o]
+    first = bl.main(args + ["--vars", VARS])
+    started = lambda: sum(1 for x in events.read_text().splitlines() if json.loads(x)[0] == "start")
+    assert started() == 2 and not any(r["reused"] for r in first["runs"])
+    again = bl.main(args + ["--vars", VARS, "--resume"])
+    assert started() == 2 and all(r["reused"] for r in again["runs"])     # nothing ran
+    keys = ("v0", "perforated", "state", "impactor_residual_velocity_m_s", "plug_mass_kg", "wall_s")
+    assert [{k: r[k] for k in keys} for r in again["runs"]] == [{k: r[k] for k in keys} for r in first["runs"]]
+    # a moved folder is still the same run; another variable value is not
+    shutil.move(o, o + "_moved")
+    moved = bl.main(args[:-1] + [o + "_moved", "--vars", VARS, "--resume"])
+    assert started() == 2 and all(r["reused"] for r in moved["runs"])
+    other = bl.main(args[:-1] + [o + "_moved", "--vars", VARS.replace("gap -0.0065", "gap -0.0064"), "--resume"])
+    assert started() == 4 and not any(r["reused"] for r in other["runs"])
+
+
 def test_command_carries_the_lmp_arguments(tmp_path):
     # -sf gpu and the like go right after the binary, before the input, in every run's command
     inp = os.path.join(EXAMPLES, "slab-impact", "in.slab")
