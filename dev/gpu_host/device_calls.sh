@@ -144,14 +144,36 @@ if [ "$CALL" = 5 ]; then
   beam $BB beam_0.01 $G -var vload 0.01 -var dmax 0.0015
   static $BB static_line_0.2 $G -var load line -var support oneway -var vload 0.2 -var dmax 0.02
 fi
+variant() {  # build tag lmp-args...: one in.slab run for the causes of the slab's weakness (no
+  # snapshots; its summary and time series kept in the logs)
+  local b=$1 tag=$2; shift 2; local d=/tmp/res_$tag; rm -rf $d; mkdir -p $d; local t=$(date +%s)
+  ( cd $R/examples/slab-impact && LD_LIBRARY_PATH=$b:$SYS:$LD_LIBRARY_PATH timeout $(( $(left) - 20 )) $b/lmp -in in.slab \
+      -var gen $A/dem_specimen -var results $d -var dump_every 100000000 -log $d/log.lammps "$@" > $d/screen.txt 2>&1
+    echo "$tag rc=$? wall=$(( $(date +%s) - t )) s: $*" | tee -a $L/variant_walls.txt
+    python3 summarize.py $d --no-vtk > $d/summarize.txt 2>&1 )
+  mkdir -p $L/var_$tag; cp $d/summary.json $d/timeseries.csv $L/var_$tag/ 2>/dev/null; tail -2 $d/log.lammps > $L/var_$tag/tail.txt
+}
+variants() {  # the hard sphere at 25 m/s and the concrete sphere at 20 m/s, one input changed at a time
+  local G="-sf gpu -pk gpu 1 deterministic no" P=${PB:-$BB} H="-var impactor hard -var v0 25"
+  for v in "h25_base:" "h25_m2:-var rate_energy 2" "h25_m1:-var rate_energy 1" "h25_rateno:-var rate no" \
+      "h25_mc2010:-var rate_law mc2010" "h25_iface:-var interface_T 10e6 -var interface_zeta 40" \
+      "h25_eu12:-var steel_eu 0.12" "h25_clamped:-var support clamped"; do
+    [ $(left) -gt 60 ] || break; variant $P ${v%%:*} $G $H ${v#*:}
+  done
+  for v in "c20_iface:-var interface_T 10e6 -var interface_zeta 40" "c20_eu12:-var steel_eu 0.12" "c20_rateno:-var rate no"; do
+    [ $(left) -gt 60 ] || break; variant $P ${v%%:*} $G ${v#*:}
+  done
+  stamp variants; pack
+}
 physics() {  # the hard-sphere ballistic limit of the main job (bisection, 4 runs), the notched
   # beam to 3 mm, where the load is nearly gone, at two speeds and dampings (the damping's share
   # of the load's work is the part that is not fracture)
   local G="-sf gpu -pk gpu 1" P=${PB:-$BB}
   ( cd $R/examples/slab-impact && LD_LIBRARY_PATH=$P:$SYS:$LD_LIBRARY_PATH PYTHONPATH=$R/python:$P/python \
-      timeout $(( $(left) - 100 )) python3 -m demconcrete.ballistic --lmp $P/lmp --lmp-args "$G" --vars "impactor hard gen $A/dem_specimen" \
-      --speeds 20 80 --max-runs 4 --time 0.02 --out /tmp/ballistic > $L/ballistic.txt 2>&1 )
+      timeout $(( $(left) - 100 )) python3 -m demconcrete.ballistic --lmp $P/lmp --lmp-args "$G" --vars "impactor hard gen $A/dem_specimen ${BVARS:-}" \
+      --speeds ${BSPEEDS:-20 80} --max-runs 4 --time 0.02 --out /tmp/ballistic > $L/ballistic.txt 2>&1 )
   cp /tmp/ballistic/ballistic.json /tmp/ballistic/ballistic.png $L/ 2>/dev/null; stamp ballistic; tail -15 $L/ballistic.txt; pack
+  variants
   [ -n "${NO_BEAM:-}" ] && return
   beam $P beam_0.005 $G -var vload 0.005 -var dmax 0.003
   beam $P beam_0.0025_d0.1 $G -var vload 0.0025 -var dmax 0.003 -var damping 0.1
@@ -186,6 +208,12 @@ if [ "$CALL" = 8 ]; then
   use $BB; G="-sf gpu -pk gpu 1"
   slab $BB conv0.52_concrete $G deterministic yes neigh yes -var scale 0.52; stamp conv0.52_concrete; pack
   slab $BB conv0.52_hard80 $G deterministic yes neigh yes -var scale 0.52 -var impactor hard -var v0 80; stamp conv0.52_hard80; pack
+  # Hrynyk's TH2-1 (examples/validation/experiments.md; its specimen in the carried cache)
+  slab $BB th2_1 $G deterministic yes neigh yes -var slab_lx 1.8 -var slab_ly 1.8 -var slab_h 0.13 -var bar_pitch 0.13 \
+    -var bar_d 0.0095 -var bar_z 0.0205 -var bar_dz 0.0095 -var bar_r 0.00475 -var bar_ls 0.0095 \
+    -var steel_fy 489e6 -var bar_rib 0.00475 -var support corners -var support_r 0.05 \
+    -var impactor hard -var impactor_shape box -var impactor_d 0.3 -var impactor_mass 150 \
+    -var v0 8 -var gap 0.001 -var time 0.03; stamp th2_1; pack
   for s in 0.19; do while [ ! -f /tmp/dem-specimen-$s.done ] && [ $(left) -gt 150 ]; do sleep 2; done; done
   [ $(left) -gt 120 ] && bench $BB 0.19 3 300 big cpu1,gpu_det,gpu_atomic
 fi
