@@ -283,16 +283,22 @@ with open({events!r}, "a") as f:
 '''
 
 
-def test_runs_at_once_through_a_stand_in_lmp(e2e, tmp_path):
-    """--parallel 2: the specimen is prepared first by a run of no step, alone, then both runs go
-    at once; the record equals that of the real runs."""
-    out, _, doc = e2e
+def _stand_in(tmp_path, doc):
+    """The stand-in lmp over the real runs of doc, and the file of its start and end events."""
     table = {f"{r['v0']:g}": r["results"] for r in doc["runs"]}
     (tmp_path / "table.json").write_text(json.dumps(table))
     events = tmp_path / "events"
     fake = tmp_path / "lmp"
     fake.write_text(STAND_IN.format(python=sys.executable, events=str(events), table=str(tmp_path / "table.json")))
     fake.chmod(fake.stat().st_mode | stat.S_IXUSR)
+    return fake, events
+
+
+def test_runs_at_once_through_a_stand_in_lmp(e2e, tmp_path):
+    """--parallel 2: the specimen is prepared first by a run of no step, alone, then both runs go
+    at once; the record equals that of the real runs."""
+    out, _, doc = e2e
+    fake, events = _stand_in(tmp_path, doc)
     if (os.cpu_count() or 1) < 2:
         pytest.skip("one core: no runs at once")
     doc2 = bl.main(["--input", INPUT, "--lmp", str(fake), "--vars", VARS, "--speeds", str(LOW), str(HIGH),
@@ -312,12 +318,7 @@ def test_resume_reuses_finished_runs_of_the_same_input(e2e, tmp_path):
     """--resume: a speed whose folder holds a finished run (run.json) of the same input and
     variables is read back, not run; another variable value runs again."""
     out, _, doc = e2e
-    table = {f"{r['v0']:g}": r["results"] for r in doc["runs"]}
-    (tmp_path / "table.json").write_text(json.dumps(table))
-    events = tmp_path / "events"
-    fake = tmp_path / "lmp"
-    fake.write_text(STAND_IN.format(python=sys.executable, events=str(events), table=str(tmp_path / "table.json")))
-    fake.chmod(fake.stat().st_mode | stat.S_IXUSR)
+    fake, events = _stand_in(tmp_path, doc)
     o = str(tmp_path / "o")
     args = ["--input", INPUT, "--lmp", str(fake), "--speeds", str(LOW), str(HIGH), "--max-runs", "2",
             "--time", str(TIME), "--out", o]
