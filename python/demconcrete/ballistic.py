@@ -352,14 +352,18 @@ class SlabRunner:
         folder = self.folder(v0)
         res = os.path.join(folder, "results")
         cmd = self.command(v0, res)
+        key = self.run_key(cmd, folder)
         done = os.path.join(folder, "run.json")    # written once a run and its summary are complete
         old = json.load(open(done)) if self.resume and os.path.isfile(done) else None
-        if old is not None and old.get("key") == self.run_key(cmd, folder):
+        if old is not None and old.get("key") == key:
             s = json.load(open(os.path.join(res, "summary.json")))
             wall, reused = old.get("wall_s"), True
         else:
             if old is not None:
                 self.log(f"  v0 {v0:g} m/s: {done} is of another input or variables, run again")
+            # the folder's earlier record goes first: a run that fails must not leave one behind
+            if os.path.exists(done):
+                os.remove(done)
             if os.path.isdir(res):
                 shutil.rmtree(res)
             wall, reused = self._lmp(cmd, folder), False
@@ -370,7 +374,7 @@ class SlabRunner:
                 with open(os.path.join(res, "summary.json"), "w") as f:
                     json.dump(s, f, indent=1)
             with open(done, "w") as f:
-                json.dump({"key": self.run_key(cmd, folder), "wall_s": wall}, f, indent=1)
+                json.dump({"key": key, "wall_s": wall}, f, indent=1)
         from .io import read_timeseries
         ts = read_timeseries(os.path.join(res, "timeseries.csv"))
         state, settled, change = classify(s, ts, v0)
