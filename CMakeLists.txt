@@ -48,6 +48,10 @@ target_sources(lammps PRIVATE ${DEM_SOURCES})
 # with and without CUDA
 target_include_directories(lammps PRIVATE ${DEM_PKG_DIR} ${DEM_PKG_GPU_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src
                                           ${CMAKE_CURRENT_SOURCE_DIR}/lib/gpu_dem/include)
+# the LAMMPS release for every object of lammps (dem_lammps_compat.h): LAMMPS's style lists
+# include our style headers; only the preprocessed text changes, so ccache still finds
+# LAMMPS's own objects (in preprocessor mode, which does not hash -D and -I options)
+target_compile_definitions(lammps PRIVATE DEMC_LAMMPS_VERSION=${DEM_LAMMPS_NUMBER})
 # the laws (target demc) for every object of lammps: LAMMPS's style lists (force.cpp, modify.cpp,
 # ...) include our style headers, which include the laws
 target_link_libraries(lammps PRIVATE demc Eigen3::Eigen)
@@ -69,15 +73,6 @@ endif()
 # pyproject.toml so that `pip install <build>/python` puts this lammps module and its library
 # into a virtual environment (demconcrete itself: pip install ./python)
 set(DEM_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
-file(STRINGS "${DEM_LAMMPS_TREE}/src/version.h" _dem_v REGEX "LAMMPS_VERSION")
-string(REGEX REPLACE ".*\"([0-9]+) ([A-Za-z]+) ([0-9]+)\".*" "\\3;\\2;\\1" _dem_v "${_dem_v}")
-list(GET _dem_v 0 _dem_y)
-list(GET _dem_v 1 _dem_m)
-list(GET _dem_v 2 _dem_d)
-set(_dem_months Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec)
-list(FIND _dem_months ${_dem_m} _dem_mi)
-math(EXPR _dem_mi "${_dem_mi} + 1")
-set(DEM_LAMMPS_PY_VERSION "${_dem_y}.${_dem_mi}.${_dem_d}")
 configure_file(cmake/lammps-pyproject.toml.in ${DEM_PYTHON_DIR}/pyproject.toml @ONLY)
 add_custom_target(dem-python ALL
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${DEM_LAMMPS_TREE}/python/lammps ${DEM_PYTHON_DIR}/lammps

@@ -24,7 +24,6 @@ include(${DEM_ROOT}/cmake/DemDefaults.cmake)
 
 # ---------------------------------------------------------------------------------------------
 # the LAMMPS to load into: its build directory, or its source tree and settings by hand
-set(DEM_PLUGIN_LAMMPS_VERSIONS "4 Feb 2025")    # the versions this plugin is written for
 set(LAMMPS_BUILD_DIR "" CACHE PATH "CMake build directory of the LAMMPS the plugin is loaded into")
 set(LAMMPS_SOURCE_DIR "" CACHE PATH "Source tree (top or src/) of that LAMMPS; read from LAMMPS_BUILD_DIR when given")
 
@@ -92,28 +91,15 @@ if(NOT EXISTS "${_tree}/src/version.h" OR NOT EXISTS "${_tree}/src/BPM/bond_bpm.
   message(FATAL_ERROR "DEMCONCRETE plugin: '${_tree}' is not a LAMMPS source tree with the BPM and "
     "GRANULAR package sources (src/version.h, src/BPM/bond_bpm.h, src/GRANULAR/pair_gran_hooke_history.h)")
 endif()
-file(STRINGS "${_tree}/src/version.h" _ver REGEX "define LAMMPS_VERSION ")
-string(REGEX REPLACE ".*LAMMPS_VERSION \"([^\"]*)\".*" "\\1" _ver "${_ver}")
-if(NOT _ver IN_LIST DEM_PLUGIN_LAMMPS_VERSIONS)
-  string(REPLACE ";" ", " _vers "${DEM_PLUGIN_LAMMPS_VERSIONS}")
-  message(FATAL_ERROR "DEMCONCRETE plugin: the LAMMPS in '${_tree}' is version '${_ver}'; "
-    "the plugin supports LAMMPS ${_vers} (the class layouts it derives from and the plugin "
-    "interface are those of that version). Build that version of LAMMPS (without DEMCONCRETE).")
-endif()
-string(REGEX REPLACE "([0-9]+) ([A-Za-z]+) ([0-9]+)" "\\3;\\2;\\1" _d "${_ver}")
-list(GET _d 0 _y)
-list(GET _d 1 _m)
-list(GET _d 2 _dd)
-set(_months Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec)
-list(FIND _months ${_m} _mi)
-math(EXPR DEM_LAMMPS_NUM_VERSION "${_y} * 10000 + (${_mi} + 1) * 100 + ${_dd}")
+dem_lammps_version("${_tree}" DEM_LAMMPS
+  "Build the plugin against a LAMMPS of one of those releases (built without DEMCONCRETE).")
 set(DEM_LAMMPS_TREE ${_tree})
 
 string(TOUPPER "${LAMMPS_SIZES}" _sizes)
 if(NOT _sizes MATCHES "^(SMALLBIG|BIGBIG|SMALLSMALL)$")
   message(FATAL_ERROR "DEMCONCRETE plugin: LAMMPS_SIZES must be smallbig, bigbig or smallsmall, got '${LAMMPS_SIZES}'")
 endif()
-message(STATUS "DEMCONCRETE plugin: LAMMPS ${_ver} from ${DEM_LAMMPS_TREE}; MPI ${BUILD_MPI}, "
+message(STATUS "DEMCONCRETE plugin: LAMMPS ${DEM_LAMMPS_STRING} from ${DEM_LAMMPS_TREE}; MPI ${BUILD_MPI}, "
   "OpenMP ${BUILD_OMP}, sizes ${LAMMPS_SIZES}")
 
 # the LAMMPS interface: headers of the core and of the packages our classes derive from, and
@@ -123,7 +109,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_library(lammps_headers INTERFACE)
 target_include_directories(lammps_headers INTERFACE ${DEM_LAMMPS_TREE}/src ${DEM_LAMMPS_TREE}/src/BPM
                                                     ${DEM_LAMMPS_TREE}/src/GRANULAR)
-target_compile_definitions(lammps_headers INTERFACE LAMMPS_${_sizes})
+# DEMC_LAMMPS_VERSION: the release, for src/DEMCONCRETE/dem_lammps_compat.h
+target_compile_definitions(lammps_headers INTERFACE LAMMPS_${_sizes} DEMC_LAMMPS_VERSION=${DEM_LAMMPS_NUMBER})
 if(BUILD_MPI)
   set(MPI_CXX_SKIP_MPICXX TRUE)
   find_package(MPI REQUIRED COMPONENTS CXX)
@@ -183,8 +170,9 @@ target_link_options(demconcrete_styles PRIVATE -Wl,-z,nodelete)
 add_library(demconcreteplugin MODULE demconcreteplugin.cpp)
 target_include_directories(demconcreteplugin PRIVATE ${DEM_LAMMPS_TREE}/src/PLUGIN)
 target_link_libraries(demconcreteplugin PRIVATE lammps_headers ${CMAKE_DL_LIBS})
+string(REPLACE ";" ", " _dem_releases "${DEM_LAMMPS_RELEASES}")
 target_compile_definitions(demconcreteplugin PRIVATE DEMC_VERSION="${DEM_VERSION}"
-  DEMC_LAMMPS_NUM_VERSION=${DEM_LAMMPS_NUM_VERSION} DEMC_LAMMPS_VERSION="${_ver}"
+  DEMC_LAMMPS_STRING="${DEM_LAMMPS_STRING}" DEMC_LAMMPS_RELEASES="${_dem_releases}"
   DEMC_PLUGIN_MPI=$<BOOL:${BUILD_MPI}>)
 add_dependencies(demconcreteplugin demconcrete_styles)
 set_target_properties(demconcreteplugin demconcrete_styles PROPERTIES PREFIX "" SUFFIX ".so")

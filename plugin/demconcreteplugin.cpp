@@ -38,14 +38,18 @@ extern "C" void lammpsplugin_init(void *ptr, void *handle, void *regfunc)
 {
   auto lmp = (LAMMPS *) ptr;
 
-  // the version whose class layouts the styles were compiled against
+  // the release whose class layouts the styles were compiled against (DEMC_LAMMPS_VERSION, as
+  // lammps_version() counts: 20260704 for 4 Jul 2026); each supported release needs its own
+  // build. (Until this check only the library interface and LAMMPS::error are used: the LAMMPS
+  // class has the same members in all supported releases.)
   const int version = lammps_version(ptr);
-  if (version != DEMC_LAMMPS_NUM_VERSION)
+  if (version != DEMC_LAMMPS_VERSION)
     lmp->error->all(FLERR,
-                    "DEMCONCRETE plugin: compiled for LAMMPS {} ({}), loaded into LAMMPS {}; it "
-                    "supports only the version it was built against: rebuild the plugin (plugin/) "
-                    "against this LAMMPS's build directory",
-                    DEMC_LAMMPS_VERSION, DEMC_LAMMPS_NUM_VERSION, version);
+                    "DEMCONCRETE plugin: compiled for LAMMPS {} ({}), loaded into LAMMPS {}; a "
+                    "plugin build runs only in the LAMMPS release it was built against (supported "
+                    "releases: {}): build the plugin (plugin/) against this LAMMPS's build "
+                    "directory",
+                    DEMC_LAMMPS_STRING, DEMC_LAMMPS_VERSION, version, DEMC_LAMMPS_RELEASES);
 
   // the packages whose classes the styles derive from (a missing one would make the styles
   // library fail in the dynamic linker)
