@@ -7,6 +7,7 @@
 
 #include "lammpsplugin.h"
 
+#include "dem_lammps_compat.h"
 #include "force.h"
 #include "input.h"
 #include "lammps.h"
@@ -118,12 +119,19 @@ extern "C" void demconcrete_register(void *ptr, void *handle, void *regfunc)
 #undef CommandStyle
 #undef COMMAND_CLASS
 
-  // run styles: LAMMPS's plugin interface has no category for them, so they go straight into
-  // the run style table (Update::integrate_map, public), as LAMMPS's own style_integrate.h
-  // entries do. The code stays mapped (demconcrete_styles.so is never unloaded), so an
-  // integrator of ours that LAMMPS still holds after "plugin clear" or "clear" stays valid.
+  // run styles: plugin styles of category "run" where LAMMPS's plugin interface has it
+  // (4Jul2026: "plugin list" shows them, "plugin unload run <name>" removes them, "clear" keeps
+  // them); otherwise (4Feb2025) they go straight into the run style table
+  // (Update::integrate_map, public), as LAMMPS's own style_integrate.h entries do. Either way
+  // the code stays mapped (demconcrete_styles.so is never unloaded), so an integrator of ours
+  // that LAMMPS still holds after "plugin clear" or "clear" stays valid.
 #define INTEGRATE_CLASS
+#if DEMC_LAMMPS_PLUGIN_RUN_STYLES
+#define IntegrateStyle(key, Class) \
+  reg.add("run", #key, DEMC_INFO("run", key), (void *) &integrate_creator<Class>, true);
+#else
 #define IntegrateStyle(key, Class) (*lmp->update->integrate_map)[#key] = &integrate_creator<Class>;
+#endif
 #include "demconcrete_style_headers.h"    // IWYU pragma: keep
 #undef IntegrateStyle
 #undef INTEGRATE_CLASS

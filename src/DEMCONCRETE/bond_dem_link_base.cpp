@@ -54,6 +54,7 @@ void BondDEMLinkBase::settings(int narg, char **arg)
   DEMC::require_si(lmp, fmt::format("Bond {}", force->bond_style).c_str());
   no_slots_error();
   BondBPM::settings(narg, arg);
+  make_history_fix();
   for (std::size_t k = 0; k < leftover_iarg.size(); k++) {
     int iarg = leftover_iarg[k];
     if (strcmp(arg[iarg], "surface") == 0) {
@@ -84,6 +85,21 @@ void BondDEMLinkBase::settings(int narg, char **arg)
   }
 }
 
+// the fix BOND_HISTORY of the link states, made at bond_style as LAMMPS 4Feb2025's
+// BondBPM::settings makes it (4Jul2026 makes it only in BondBPM::init_style, at the first run):
+// create_links writes the links' reference states into it before any run. A style read from a
+// restart file gets it in BondBPM::init_style (with the states of the file), in both releases.
+void BondDEMLinkBase::make_history_fix()
+{
+  if (fix_bond_history) return;
+  auto *newfix = modify->replace_fix(
+      id_fix_dummy_history,
+      fmt::format("{} all BOND_HISTORY {} {}", id_fix_bond_history, update_flag, nhistory), 1);
+  fix_bond_history = dynamic_cast<FixBondHistory *>(newfix);
+  delete[] id_fix_dummy_history;
+  id_fix_dummy_history = nullptr;
+}
+
 // BondBPM keeps the link states per atom and link slot; without slots LAMMPS says only
 // "Cannot store bond variables without any bonds"
 void BondDEMLinkBase::no_slots_error()
@@ -106,9 +122,9 @@ void BondDEMLinkBase::init_style()
                force->bond_style, bad.first, bad.second, bad.first);
   }
   BondBPM::init_style();
-  // LAMMPS 4Feb2025: under bond_style hybrid, the evolving histories of several BPM sub-styles
-  // are mixed up at re-neighbouring (FixBondHistory compress/uncompress); dem/link holds every
-  // law in one style instead
+  // LAMMPS (4Feb2025, 4Jul2026): under bond_style hybrid, the evolving histories of several BPM
+  // sub-styles are mixed up at re-neighbouring (FixBondHistory compress/uncompress); dem/link
+  // holds every law in one style instead
   if (dynamic_cast<BondHybrid *>(force->bond) && n_histories > 1)
     error->all(FLERR,
                "Bond {}: use bond_style dem/link (one law per bond type) instead of bond_style "
@@ -167,8 +183,20 @@ void BondDEMLinkBase::device_event(int n, int i1, int i2, int event, double time
   }
   if (removed) {
     neighbor->bondlist[n][2] = 0;
-    process_broken(i1, i2);
+    process_broken(i1, i2);    // 4Jul2026: counted in BondBPM::nbroken, see count_device_breaks
   }
+}
+
+void BondDEMLinkBase::count_device_breaks()
+{
+#if DEMC_LAMMPS_BPM_COMPUTE_FRAME
+  // the ranks call device_event() at different steps (each drains its own events), all of them
+  // here; no force evaluation of the links (begin_links resets nbroken) comes in between
+  int all = 0;
+  MPI_Allreduce(&nbroken, &all, 1, MPI_INT, MPI_SUM, world);
+  atom->nbonds -= all;
+  nbroken = 0;
+#endif
 }
 
 /* ----------------------------------------------------------------------
@@ -221,7 +249,29 @@ void BondDEMLinkBase::store_data()
       for (int k = 0; k < nhistory; k++) fix_bond_history->update_atom_value(i, m, k, h[k]);
     }
   }
-  fix_bond_history->post_neighbor();
+}
+
+void BondDEMLinkBase::begin_links()
+{
+#if DEMC_LAMMPS_BPM_COMPUTE_FRAME
+  pre_compute();    // store_data() once, then post_neighbor(); compression; nbroken = 0
+#else
+  if (!fix_bond_history->stored_flag) {
+    fix_bond_history->stored_flag = true;
+    store_data();
+    fix_bond_history->post_neighbor();    // the bond list's rows from the atoms' history
+  }
+  if (hybrid_flag) fix_bond_history->compress_history();
+#endif
+}
+
+void BondDEMLinkBase::end_links()
+{
+#if DEMC_LAMMPS_BPM_COMPUTE_FRAME
+  post_compute();    // expansion; atom->nbonds less the links broken (all ranks)
+#else
+  if (hybrid_flag) fix_bond_history->uncompress_history();
+#endif
 }
 
 void BondDEMLinkBase::set_link_reference(int i, int m, double D0, double S)

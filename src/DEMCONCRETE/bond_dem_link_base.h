@@ -12,6 +12,7 @@
 #include "atom.h"
 #include "bond_bpm.h"
 #include "dem_common.h"
+#include "dem_lammps_compat.h"
 #include "dem_link_style.h"
 #include "domain.h"
 #include "fix_bond_history.h"
@@ -31,7 +32,7 @@
 
 namespace LAMMPS_NS {
 
-// LAMMPS 4Feb2025's FixBondHistory copies the link states of its bond list (bondstore) to the
+// LAMMPS's FixBondHistory (4Feb2025 and 4Jul2026) copies the link states of its bond list (bondstore) to the
 // atoms in pre_exchange only if post_neighbor has run since the last copy (updated_bond_flag).
 // Writing a restart file during a run (restart N, or the write_restart command) calls that
 // pre_exchange; the next re-neighbouring then skipped the copy and reloaded the states of the
@@ -89,6 +90,9 @@ class BondDEMLinkBase : public BondBPM, public DEMC::LinkStyle {
     if (fix_bond_history) fix_bond_history->pre_exchange();    // clears updated_bond_flag
   }
   void device_event(int n, int i1, int i2, int event, double time, const double *pos, int removed);
+  // the links device_event() deleted since the last call, taken off atom->nbonds as LAMMPS
+  // 4Jul2026's BondBPM does for the host's breaks (nothing under 4Feb2025); called by all ranks
+  void count_device_breaks();
 
  protected:
   int surface;    // SurfaceMode for links without a stored reference
@@ -111,7 +115,19 @@ class BondDEMLinkBase : public BondBPM, public DEMC::LinkStyle {
   virtual void read_params(FILE *) = 0;
   virtual void allocate() = 0;
 
+  // the reference state of every link without one, into the atoms' history (once per run of
+  // links, before the first force evaluation: begin_links)
+#if DEMC_LAMMPS_BPM_COMPUTE_FRAME
+  void store_data() override;
+#else
   void store_data();
+#endif
+  // the frame of every force evaluation of the links, as LAMMPS's own BPM styles do it in each
+  // release: store_data() once and the bond list's history rows rebuilt, compression under bond
+  // style hybrid; at the end the expansion and (4Jul2026) atom->nbonds less the links broken
+  void begin_links();
+  void end_links();
+  void make_history_fix();
   void store_bond(int n, int i, int j);
   void no_slots_error();
   // coefficients read from a restart file that no bond_coeff would accept: kept per type until
@@ -162,7 +178,7 @@ class BondDEMLinkBase : public BondBPM, public DEMC::LinkStyle {
     typename Law::State st;
     std::memcpy(&st, h, sizeof(st));
     demc::PairKin kin = demc::pair_kin(atom->x, atom->v, atom->omega, atom->radius, i, j);
-    domain->minimum_image(kin.d.x, kin.d.y, kin.d.z);
+    DEMC_MINIMUM_IMAGE(domain, kin.d.x, kin.d.y, kin.d.z);
     return Law::local(p, kin, st, atom->type[i], atom->type[j], svector, fforce);
   }
 
@@ -171,11 +187,7 @@ class BondDEMLinkBase : public BondBPM, public DEMC::LinkStyle {
   {
     using State = typename Law::State;
     static_assert(sizeof(State) % sizeof(double) == 0, "link history must be plain doubles");
-    if (!fix_bond_history->stored_flag) {
-      fix_bond_history->stored_flag = true;
-      store_data();
-    }
-    if (hybrid_flag) fix_bond_history->compress_history();
+    begin_links();
     ev_init(eflag, vflag);
 
     // during setup the forces of the current state are rebuilt without advancing any history,
@@ -252,7 +264,7 @@ class BondDEMLinkBase : public BondBPM, public DEMC::LinkStyle {
         ev_tally_xyz(i1, i2, nlocal, newton_bond, r.e_el, -r.F.x, -r.F.y, -r.F.z, -kin.d.x,
                      -kin.d.y, -kin.d.z);
     }
-    if (hybrid_flag) fix_bond_history->uncompress_history();
+    end_links();
     // bondstore holds the current link states: the next re-neighbouring must copy them to the
     // atoms (a restart write's pre_exchange clears the flag, see BondHistoryFlag)
     BondHistoryFlag::of(fix_bond_history) = 1;

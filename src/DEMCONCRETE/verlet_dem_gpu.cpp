@@ -1038,6 +1038,7 @@ void VerletDEMGPU::run(int n)
         // a breaks/local record is due: the events are enough
         timer->stamp();
         process_events();
+        if (links) links->count_device_breaks();    // all ranks are here
         for (auto &h : host_fixes)
           if (h.store_local && ntimestep % h.period == 0) h.fix->post_force(vflag);
         timer->stamp(Timer::MODIFY);
@@ -1068,6 +1069,8 @@ void VerletDEMGPU::run(int n)
       } else {
         sync_state();
       }
+      // the links deleted since the last synchronised step (before the host evaluates any)
+      if (links) links->count_device_breaks();
       diagnostic_pass(host_eval, dd, raw_kept);
       if (fix_dt) {
         double tc = st.tc, all;
