@@ -2,9 +2,10 @@
 # The whole DEMCONCRETE test suite on a fresh machine: installs what is missing (as root),
 # builds the default configuration (MPI, OpenMP, CUDA when nvcc is found) and runs every ctest
 # label (unit, lammps, mpi, python, gpu: GPU tests report "skipped" without a CUDA device;
-# plugin: a plain LAMMPS and the plugin built against it, in build/plugin-test), then builds and
-# tests the serial, CUDA-free configuration (-DBUILD_MPI=off -DDEM_ENABLE_CUDA=off; the plugin
-# test runs once, in the default configuration, and is reported skipped there).
+# plugin: a plain LAMMPS and the plugin built against it, in build/plugin-test, and the same
+# against each other supported LAMMPS release, fetched, in build/plugin-test-<release>), then
+# builds and tests the serial, CUDA-free configuration (-DBUILD_MPI=off -DDEM_ENABLE_CUDA=off;
+# the plugin tests run once, in the default configuration, and are reported skipped there).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/tools/install_deps.sh"

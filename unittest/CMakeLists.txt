@@ -69,11 +69,38 @@ endif()
 # DEMCONCRETE and the plugin against it in <build>/plugin-test (tools/build_plugin.sh), then
 # compares runs with the full build's lmp (label plugin; SKIPPED_PLUGIN where something is missing)
 option(DEM_PLUGIN_TESTS "Test the LAMMPS plugin (builds a plain LAMMPS in <build>/plugin-test)" ON)
+# and against the other supported LAMMPS releases: plugin_test_plugin_<release> fetches the
+# release (tools/fetch_lammps_source.sh, into DEM_CACHE_DIR), builds a plain LAMMPS of it in
+# <build>/plugin-test-<release> and the plugin against it, and compares with this build's lmp
+set(_dem_other_releases)
+foreach(_rel ${DEM_LAMMPS_RELEASES})
+  string(REPLACE " " "" _rel "${_rel}")
+  if(NOT _rel STREQUAL DEM_LAMMPS_NAME)
+    list(APPEND _dem_other_releases ${_rel})
+  endif()
+endforeach()
+set(DEM_PLUGIN_TEST_RELEASES "${_dem_other_releases}" CACHE STRING
+  "Other LAMMPS releases to test the plugin against (fetched; empty: none)")
 if(DEM_PLUGIN_TESTS)
   dem_add_pytests(plugin plugin)
-  # the longest test (a LAMMPS build): started first, and given the time of a cold build
+  # the longest tests (LAMMPS builds): started first, and given the time of a cold build
   set_tests_properties(plugin_test_plugin PROPERTIES TIMEOUT 3600 COST 10000
                        SKIP_REGULAR_EXPRESSION "SKIPPED_PLUGIN")
+  foreach(_rel ${DEM_PLUGIN_TEST_RELEASES})
+    if(_rel STREQUAL DEM_LAMMPS_NAME OR NOT _rel IN_LIST _dem_other_releases)
+      string(REPLACE ";" " " _others "${_dem_other_releases}")
+      message(FATAL_ERROR "DEMCONCRETE: DEM_PLUGIN_TEST_RELEASES has '${_rel}', which is not another "
+        "supported LAMMPS release than this build's (${DEM_LAMMPS_NAME}); give some of '${_others}', "
+        "or an empty value for none")
+    endif()
+    add_test(NAME plugin_test_plugin_${_rel}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/plugin/test_plugin.py
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(plugin_test_plugin_${_rel} PROPERTIES LABELS plugin TIMEOUT 3600 COST 9000
+      SKIP_REGULAR_EXPRESSION "SKIPPED_PLUGIN"
+      ENVIRONMENT "${DEM_TEST_ENV};DEMC_PLUGIN_LAMMPS_VERSION=${_rel};DEM_CACHE_DIR=${DEM_CACHE_DIR}")
+  endforeach()
 else()
   add_test(NAME plugin_tests_not_built COMMAND ${CMAKE_COMMAND} -E echo "DEM_PLUGIN_TESTS=off: plugin tests skipped")
   set_tests_properties(plugin_tests_not_built PROPERTIES LABELS plugin SKIP_REGULAR_EXPRESSION "plugin tests skipped")

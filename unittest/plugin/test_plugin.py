@@ -8,6 +8,10 @@ the slab impact at scale 2 (contacts, breaks in tension and shear) on 1 and 2 ra
 main example's slab at scale 1 for a short run. Also: the run style verlet/gpu comes with the
 plugin (-sf gpu through LAMMPS_PLUGIN_PATH, run_style), unloading and clear with a run style of
 the plugin in place do not crash, and the loader's and the configure step's errors.
+With DEMC_PLUGIN_LAMMPS_VERSION=<release> (a supported LAMMPS release other than the full
+build's, e.g. 4Jul2026; ctest's plugin_test_plugin_<release>) the plain LAMMPS is that release,
+fetched by tools/fetch_lammps_source.sh, built in <build>/plugin-test-<release>, and its runs are
+compared with the full build's all the same.
 Reported as skipped (SKIPPED_PLUGIN) where something it needs is missing."""
 import os
 import re
@@ -24,7 +28,9 @@ REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 BUILD = os.environ.get("DEMC_BUILD", os.path.join(REPO, "build"))
 TREE = os.environ.get("DEMC_LAMMPS_TREE", "")
 FULL_LMP = os.environ.get("DEMC_LMP", os.path.join(BUILD, "lmp"))
-HOST = os.path.join(BUILD, "plugin-test")
+# another LAMMPS release than the full build's (fetched), or the full build's own tree
+RELEASE = os.environ.get("DEMC_PLUGIN_LAMMPS_VERSION", "").replace(" ", "")
+HOST = os.path.join(BUILD, "plugin-test" + (f"-{RELEASE}" if RELEASE else ""))
 GEN = os.path.join(BUILD, "dem_specimen")
 
 
@@ -39,6 +45,16 @@ def _cache(name):
 
 def _on(value):
     return (value or "").upper() in ("ON", "1", "TRUE", "YES")
+
+
+MONTHS = "Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec".split()
+
+
+def lammps_version(tree):
+    """("4 Jul 2026", 20260704) from a LAMMPS tree's src/version.h."""
+    text = open(os.path.join(tree, "src", "version.h")).read()
+    d, m, y = re.search(r'LAMMPS_VERSION "(\d+) (\w+) (\d+)"', text).groups()
+    return f"{d} {m} {y}", int(y) * 10000 + (MONTHS.index(m) + 1) * 100 + int(d)
 
 
 @pytest.fixture(scope="module")
@@ -56,8 +72,12 @@ def host():
     compilers = [f"-DCMAKE_CXX_COMPILER={_cache('CMAKE_CXX_COMPILER')}",
                  f"-DCMAKE_C_COMPILER={_cache('CMAKE_C_COMPILER')}",
                  f"-DCMAKE_BUILD_TYPE={_cache('CMAKE_BUILD_TYPE') or 'Release'}"]
-    env = dict(os.environ, LAMMPS_SOURCE_DIR=TREE,
-               LAMMPS_CMAKE_ARGS=" ".join([f"-DBUILD_MPI={'on' if mpi else 'off'}"] + compilers))
+    env = dict(os.environ, LAMMPS_CMAKE_ARGS=" ".join([f"-DBUILD_MPI={'on' if mpi else 'off'}"] + compilers))
+    if RELEASE:    # fetched into the cache (DEM_CACHE_DIR) by tools/fetch_lammps_source.sh
+        env.pop("LAMMPS_SOURCE_DIR", None)
+        env["DEM_LAMMPS_VERSION"] = RELEASE
+    else:
+        env["LAMMPS_SOURCE_DIR"] = TREE
     plugin_args = compilers + [f"-DDEM_ENABLE_CUDA={'on' if cuda else 'off'}"]
     if cuda:
         plugin_args += [f"-DDEM_CUDA_ARCH={_cache('DEM_CUDA_ARCH')}",
@@ -77,6 +97,13 @@ def host():
     for f in (lmp, os.path.join(folder, "demconcreteplugin.so"), os.path.join(folder, "demconcrete_styles.so")):
         assert os.path.exists(f), f
     return lmp, folder
+
+
+def host_version():
+    """The plain LAMMPS's release: ("4 Jul 2026", 20260704)."""
+    text = open(os.path.join(HOST, "lammps", "CMakeCache.txt")).read()
+    src = re.search(r"^lammps_SOURCE_DIR:[A-Z]+=(.*)/cmake$", text, re.M).group(1)
+    return lammps_version(src)
 
 
 def _run(lmp, args, cwd, nprocs=1, env=None, stdin=None, check=True, timeout=900):
@@ -190,7 +217,7 @@ def test_gpu_run_style_comes_with_the_plugin(host):
     lmp, folder = host
     load = f"plugin load {folder}/demconcreteplugin.so\n"
     _, out = _run(lmp, ["-log", "none"], HOST, stdin=load + "dem/info\n")
-    assert "loaded as a plugin into LAMMPS 4 Feb 2025; run styles: verlet/gpu" in out
+    assert f"loaded as a plugin into LAMMPS {host_version()[0]}; run styles: verlet/gpu" in out
     # run_style verlet/gpu after plugin load: the device step's own checks answer, as in the full build
     rc, out = _run(lmp, ["-log", "none"], HOST, stdin=load + SMALL + "run_style verlet/gpu\nrun 10\n", check=False)
     rc_full, out_full = _run(FULL_LMP, ["-log", "none"], HOST, stdin=SMALL + "run_style verlet/gpu\nrun 10\n",
@@ -230,13 +257,47 @@ def test_unload_and_clear_keep_lammps_whole(host):
     rc, out = _run(lmp, ["-log", "none"], HOST, stdin=script, check=False)
     assert rc == 0 and "DONE_OK" in out, out[-3000:]
     assert "Unloading fix style dem/timestep" in out
+    if host_version()[1] >= 20260704:
+        # LAMMPS 4Jul2026: verlet/gpu is a plugin run style (listed, unloaded by plugin clear)
+        assert "run style plugin verlet/gpu" in out and "Unloading run style verlet/gpu" in out
+
+
+def test_clear_keeps_the_plugin_from_4jul2026(host):
+    """LAMMPS 4Jul2026 keeps plugins through clear (4Feb2025 unloads them: load again)."""
+    lmp, folder = host
+    if host_version()[1] < 20260704:
+        pytest.skip("LAMMPS 4Feb2025 unloads plugins at clear (the other plugin tests ran)")
+    script = (f"plugin load {folder}/demconcreteplugin.so\nclear\n" + SMALL +
+              "run_style verlet/gpu\nrun_style verlet\nrun 20\nprint DONE_OK\n")
+    rc, out = _run(lmp, ["-log", "none"], HOST, stdin=script, check=False)
+    assert rc == 0 and "DONE_OK" in out and "Restoring plugin: DEMCONCRETE" in out, out[-3000:]
+
+
+def test_broken_links_and_the_bond_count(host):
+    """The link of two DEs pulled apart breaks; LAMMPS 4Jul2026's BondBPM takes it off the bond
+    count (thermo keyword bonds) through its pre_compute/post_compute frame, 4Feb2025 keeps it."""
+    lmp, folder = host
+    script = (f"plugin load {folder}/demconcreteplugin.so\n" + SMALL + "group right id 2\n"
+              "velocity right set 2 0 0\nrun 0\nprint \"BEFORE $(bonds)\"\nrun 3000\n"
+              "compute l all dem/links\nrun 0\nprint \"AFTER $(bonds) $(c_l[1]) $(c_l[4])\"\n")
+    _, out = _run(lmp, ["-log", "none"], HOST, stdin=script)
+    before = int(re.search(r"^BEFORE (\S+)", out, re.M).group(1))
+    after, intact, tension = (float(v) for v in re.search(r"^AFTER (\S+) (\S+) (\S+)", out, re.M).groups())
+    assert before == 1 and intact == 0 and tension == 1, out[-2000:]
+    assert after == (0 if host_version()[1] >= 20260704 else 1), out[-2000:]
 
 
 def test_loader_errors(tmp_path, host):
     lmp, folder = host
-    # into a LAMMPS with DEMCONCRETE compiled in (the full build has the PLUGIN package)
+    # into the full build (the PLUGIN package, DEMCONCRETE compiled in): of the same release
+    # the loader refuses it for the compiled-in styles, of another one for the release
     rc, out = _run(FULL_LMP, ["-log", "none"], HOST, stdin=f"plugin load {folder}/demconcreteplugin.so\n", check=False)
-    assert rc != 0 and "this LAMMPS has the DEMCONCRETE styles compiled in" in out, out[-2000:]
+    if host_version() == lammps_version(TREE):
+        assert rc != 0 and "this LAMMPS has the DEMCONCRETE styles compiled in" in out, out[-2000:]
+    else:
+        flat = " ".join(out.split())
+        assert rc != 0 and f"compiled for LAMMPS {host_version()[0]} ({host_version()[1]}), loaded into " \
+            f"LAMMPS {lammps_version(TREE)[1]}" in flat and "runs only in the LAMMPS release it was built against" in flat, out[-2000:]
     # the loader without the styles library beside it
     shutil.copy(os.path.join(folder, "demconcreteplugin.so"), tmp_path)
     rc, out = _run(lmp, ["-log", "none"], HOST, stdin=f"plugin load {tmp_path}/demconcreteplugin.so\n", check=False)
@@ -253,14 +314,15 @@ def test_configure_errors(tmp_path, host):
     # against DEMCONCRETE's own build
     rc, out = _configure(tmp_path / "b1", f"-DLAMMPS_BUILD_DIR={BUILD}")
     assert rc != 0 and "is a build of DEMCONCRETE itself" in out, out[-2000:]
-    # another LAMMPS version: the error names the supported one
+    # another LAMMPS version: the error names the supported ones
     fake = tmp_path / "lammps-other"
     for f in ("src/BPM/bond_bpm.h", "src/GRANULAR/pair_gran_hooke_history.h"):
         os.makedirs(os.path.dirname(fake / f), exist_ok=True)
         (fake / f).write_text("")
     (fake / "src" / "version.h").write_text('#define LAMMPS_VERSION "22 Jul 2025"\n')
     rc, out = _configure(tmp_path / "b2", f"-DLAMMPS_SOURCE_DIR={fake}", "-DBUILD_MPI=off")
-    assert rc != 0 and "is version '22 Jul 2025'" in out and "supports LAMMPS 4 Feb 2025" in out, out[-2000:]
+    assert rc != 0 and "is version '22 Jul 2025'" in out, out[-2000:]
+    assert "supports the LAMMPS releases 4 Feb 2025, 4 Jul 2026" in out, out[-2000:]
     # a LAMMPS build without GRANULAR
     lb = tmp_path / "lammps-build"
     lb.mkdir()
