@@ -56,10 +56,16 @@ dem_lammps_version("${_tree}" DEM_LAMMPS
   "(-DDEM_LAMMPS_VERSION=${_dem_releases_or}).")
 # one build folder, one LAMMPS: LAMMPS's own cache entries of this folder are those of its tree
 if(DEFINED DEM_LAMMPS_CONFIGURED_TREE AND NOT DEM_LAMMPS_CONFIGURED_TREE STREQUAL _tree)
+  if(LAMMPS_SOURCE_DIR)
+    set(_back "-DLAMMPS_SOURCE_DIR=${DEM_LAMMPS_CONFIGURED_TREE}")
+  else()
+    dem_lammps_version("${DEM_LAMMPS_CONFIGURED_TREE}" _DEM_OLD "")
+    set(_back "-DDEM_LAMMPS_VERSION=${_DEM_OLD_NAME}")
+  endif()
   message(FATAL_ERROR "DEMCONCRETE: this build folder (${CMAKE_BINARY_DIR}) was configured with the "
     "LAMMPS tree '${DEM_LAMMPS_CONFIGURED_TREE}', now '${_tree}' (LAMMPS ${DEM_LAMMPS_STRING}) is "
     "asked for. Use a new build folder for another LAMMPS (e.g. tools/build.sh build-${DEM_LAMMPS_NAME} "
-    "-DDEM_LAMMPS_VERSION=${DEM_LAMMPS_NAME}), or give back the settings of this one.")
+    "-DDEM_LAMMPS_VERSION=${DEM_LAMMPS_NAME}), or configure this one again with ${_back}.")
 endif()
 set(DEM_LAMMPS_CONFIGURED_TREE "${_tree}" CACHE INTERNAL "the LAMMPS tree of this build folder")
 set(DEM_LAMMPS_TREE "${_tree}")

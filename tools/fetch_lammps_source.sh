@@ -150,6 +150,8 @@ if [ ! -f "$top/src/version.h" ]; then
 fi
 rm -rf "$tree"
 mv "$top" "$tree" || die "cannot move the unpacked tree to $cache/$tree"
+# a tarball without a top folder leaves mktemp's mode (0700) on the tree: the umask's instead
+chmod "$(printf '%o' $(( 0777 & ~0$(umask) )))" "$tree"
 if ! tree_ok; then
   die "$tarball unpacked into $cache/$tree, but its src/version.h does not say LAMMPS_VERSION \"$version_h\""
 fi

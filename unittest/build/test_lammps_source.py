@@ -32,6 +32,24 @@ def test_other_version_refused(tmp_path):
     assert "supports the LAMMPS releases 4 Feb 2025, 4 Jul 2026" in flat
 
 
+def _fake_tree(path, version):
+    (path / "src").mkdir(parents=True)
+    (path / "cmake").mkdir()
+    (path / "src" / "version.h").write_text(f'#define LAMMPS_VERSION "{version}"\n')
+    (path / "cmake" / "CMakeLists.txt").write_text("project(lammps)\n")
+    return path
+
+
+def test_one_tree_per_build_folder(tmp_path):
+    old = _fake_tree(tmp_path / "lammps-a", "4 Feb 2025")
+    new = _fake_tree(tmp_path / "lammps-b", "4 Jul 2026")
+    configure(tmp_path, old)    # stops later (not a whole LAMMPS tree), with its tree noted
+    rc, out = configure(tmp_path, new)
+    flat = " ".join(out.split())
+    assert rc != 0 and f"was configured with the LAMMPS tree '{old}'" in flat, flat[-2000:]
+    assert f"configure this one again with -DLAMMPS_SOURCE_DIR={old}" in flat, flat[-2000:]
+
+
 def test_not_a_tree_refused(tmp_path):
     rc, out = configure(tmp_path, tmp_path / "nothing-here")
     assert rc != 0
