@@ -32,8 +32,9 @@
 
 namespace LAMMPS_NS {
 
-// LAMMPS's FixBondHistory (4Feb2025 and 4Jul2026) copies the link states of its bond list (bondstore) to the
-// atoms in pre_exchange only if post_neighbor has run since the last copy (updated_bond_flag).
+// LAMMPS's FixBondHistory (4Feb2025 and 4Jul2026) copies the link states of its bond list
+// (bondstore) to the atoms in pre_exchange only if post_neighbor has run since the last copy
+// (updated_bond_flag).
 // Writing a restart file during a run (restart N, or the write_restart command) calls that
 // pre_exchange; the next re-neighbouring then skipped the copy and reloaded the states of the
 // restart step, undoing every link increment since. The link styles write bondstore every step,
@@ -115,8 +116,8 @@ class BondDEMLinkBase : public BondBPM, public DEMC::LinkStyle {
   virtual void read_params(FILE *) = 0;
   virtual void allocate() = 0;
 
-  // the reference state of every link without one, into the atoms' history (once per run of
-  // links, before the first force evaluation: begin_links)
+  // the reference state of every link without one, into the atoms' history (before the first
+  // force evaluation of the links, through begin_links)
 #if DEMC_LAMMPS_BPM_COMPUTE_FRAME
   void store_data() override;
 #else
