@@ -231,4 +231,8 @@ if [ "$CALL" = 9 ]; then
   [ $(left) -gt 40 ] && { slab $BB gpuB_det $G deterministic yes neigh yes; stamp gpuB_det; pack; }
   [ $(left) -gt 60 ] && beam $A beam_0.005 $G -var vload 0.005 -var dmax 0.003
 fi
+if [ "$CALL" = 10 ]; then
+  # the least a lease must give: ctest -L gpu (A) alone, its log back
+  use $A; CT_RESERVE=${CT_RESERVE:-15} ctest_gpu A
+fi
 pack; ls -la $OUT
