@@ -51,7 +51,7 @@ slab() {  # build tag extra-args...: the main job, its summary (no pictures), fi
   cp $d/summary.json $L/summary_$tag.json 2>/dev/null
 }
 ctest_gpu() {  # tag
-  ( cd $BD && timeout $(( $(left) > 300 ? $(left) - ${CT_RESERVE:-200} : 100 )) ctest -L gpu -j ${CTJ:-3} --timeout 450 \
+  ( cd $BD && timeout $(( $(left) - ${CT_RESERVE:-200} > 60 ? $(left) - ${CT_RESERVE:-200} : 60 )) ctest -L gpu -j ${CTJ:-3} --timeout 450 \
       --output-on-failure > $L/ctest_gpu_$1.log 2>&1; echo "ctest rc=$?" >> $L/ctest_gpu_$1.log )
   stamp "ctest $1"; tail -25 $L/ctest_gpu_$1.log; pack
 }
