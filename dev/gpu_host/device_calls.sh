@@ -50,8 +50,9 @@ slab() {  # build tag extra-args...: the main job, its summary (no pictures), fi
   grep -E "DEMCONCRETE|Loop time|Neighbor list builds|^(Pair|Bond|Neigh|Comm|Output|Modify|Other) " $d/log.lammps | head -20
   cp $d/summary.json $L/summary_$tag.json 2>/dev/null
 }
-ctest_gpu() {  # tag
-  ( cd $BD && timeout $(( $(left) - ${CT_RESERVE:-200} > 60 ? $(left) - ${CT_RESERVE:-200} : 60 )) ctest -L gpu -j ${CTJ:-3} --timeout 450 \
+ctest_gpu() {  # tag: what is left less CT_RESERVE, at least 60 s
+  local t=$(( $(left) - ${CT_RESERVE:-200} )); [ $t -lt 60 ] && t=60
+  ( cd $BD && timeout $t ctest -L gpu -j ${CTJ:-3} --timeout 450 \
       --output-on-failure > $L/ctest_gpu_$1.log 2>&1; echo "ctest rc=$?" >> $L/ctest_gpu_$1.log )
   stamp "ctest $1"; tail -25 $L/ctest_gpu_$1.log; pack
 }

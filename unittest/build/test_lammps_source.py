@@ -19,25 +19,21 @@ def configure(tmp_path, tree):
     return p.returncode, p.stdout + p.stderr
 
 
-def test_other_version_refused(tmp_path):
-    tree = tmp_path / "lammps-old"
-    (tree / "src").mkdir(parents=True)
-    (tree / "cmake").mkdir()
-    (tree / "src" / "version.h").write_text('#define LAMMPS_VERSION "2 Aug 2023"\n')
-    (tree / "cmake" / "CMakeLists.txt").write_text("project(lammps)\n")
-    rc, out = configure(tmp_path, tree)
-    assert rc != 0
-    flat = " ".join(out.split())
-    assert "is version '2 Aug 2023'" in flat
-    assert "supports the LAMMPS releases 4 Feb 2025, 4 Jul 2026" in flat
-
-
 def _fake_tree(path, version):
     (path / "src").mkdir(parents=True)
     (path / "cmake").mkdir()
     (path / "src" / "version.h").write_text(f'#define LAMMPS_VERSION "{version}"\n')
     (path / "cmake" / "CMakeLists.txt").write_text("project(lammps)\n")
     return path
+
+
+def test_other_version_refused(tmp_path):
+    tree = _fake_tree(tmp_path / "lammps-old", "2 Aug 2023")
+    rc, out = configure(tmp_path, tree)
+    assert rc != 0
+    flat = " ".join(out.split())
+    assert "is version '2 Aug 2023'" in flat
+    assert "supports the LAMMPS releases 4 Feb 2025, 4 Jul 2026" in flat
 
 
 def test_one_tree_per_build_folder(tmp_path):
