@@ -47,3 +47,19 @@ def test_no_pointer_outside_the_repository():
             if OUTSIDE.search(line):
                 bad.append(f"{f}:{k}: {line.strip()[:100]}")
     assert not bad, "\n".join(bad)
+
+
+def test_input_scripts_give_shell_mkdir_no_options():
+    # LAMMPS's `shell mkdir` makes every argument a directory (its parents too, like mkdir -p):
+    # an option such as -p becomes a directory named "-p" next to the input
+    files = subprocess.run(["git", "-C", REPO, "ls-files", "examples", "unittest", "bench"],
+                           capture_output=True, text=True).stdout.split()
+    bad = []
+    for f in files:
+        if not (os.path.basename(f).startswith("in.") or f.endswith(".in")):
+            continue
+        for k, line in enumerate(open(os.path.join(REPO, f), encoding="utf-8"), 1):
+            w = line.split("#")[0].split()
+            if w[:2] == ["shell", "mkdir"] and any(a.startswith("-") for a in w[2:]):
+                bad.append(f"{f}:{k}: {line.strip()}")
+    assert not bad, "\n".join(bad)
