@@ -107,6 +107,9 @@ def summarize(res):
         "energy_terms_J": {n: float(ts[n][-1]) for n in ("e_links", "e_contacts", "w_fracture", "w_friction",
                                                           "w_damping", "ke", "ke_rot", "w_plastic")},
         "gravity_work_J": float(ts["e_gravity"][0] - ts["e_gravity"][-1]),
+        # the supports' summed upward force on the slab (None for time series without it)
+        "support_reaction_peak_N": float(ts["reaction"].max()) if "reaction" in ts else None,
+        "support_reaction_peak_time_s": float(ts["time"][np.argmax(ts["reaction"])]) if "reaction" in ts else None,
     }
     return s, ts, breaks, balance, last, des_files, link_files
 
