@@ -195,7 +195,7 @@ def main(argv=None):
               f"{targets['sigma_c']:.4g} Pa, sigma_t {targets['sigma_t']:.4g} Pa, G_f "
               f"{targets['Gf']:.4g} J/m2\nachieved: {rows}\n"
               f"Valid for this DE size and gamma only (zeta and T depend on them).")
-    vt.write_params(a.out, **p, header=header)
+    vt.write_params(a.out, **p, header=header, fcm=targets["sigma_c"])
     log(f"wrote {a.out} (converged: {res['converged']})")
     if not a.report_dir:
         return 0 if res["converged"] else 1

@@ -55,18 +55,20 @@ def coeff_string(E, nu, T, C0, phi_i, phi_c, zeta, hentz=None, extra=""):
 
 
 def write_params(path, E, nu, T, C0, phi_i, phi_c, zeta, hentz=None, gamma=1.35, extra="",
-                 header=""):
+                 header="", fcm=None):
     """Write a parameter file in the format of examples/common/c30_37.in.
 
     The file defines concrete_gamma (the gamma the parameters were identified with),
     concrete_type (default 1) and concrete_style (concrete for bond_style dem/concrete,
     link for bond_style dem/link), sets pair_coeff * * and the bond_coeff of the concrete type.
-    With micro parameters pass hentz=None and E/nu as E_mu/rs through ``micro=True`` in extra."""
+    With fcm (the mean compressive strength the set was identified for, Pa) it also defines
+    concrete_fcm, which the inputs use for the laws that take the concrete's strength (the rate
+    law, the steel-concrete interface). With micro parameters pass hentz=None and E/nu as E_mu/rs through ``micro=True`` in extra."""
     coeff = coeff_string(E, nu, T, C0, phi_i, phi_c, zeta, hentz, extra)
     pair = f"macro {E:.6g} {nu:.6g} {phi_c:.6g}"
     if hentz is not None:
         pair += " hentz {:.6g} {:.6g} {:.6g}".format(*hentz)
-    _write_param_file(path, coeff, pair, gamma, header)
+    _write_param_file(path, coeff, pair, gamma, header, fcm)
 
 
 def write_micro_params(path, E_mu, rs, T, C0, phi_i, phi_c, zeta, gamma=1.35, header=""):
@@ -75,13 +77,14 @@ def write_micro_params(path, E_mu, rs, T, C0, phi_i, phi_c, zeta, gamma=1.35, he
     _write_param_file(path, coeff, f"micro {E_mu:.6g} {rs:.6g} {phi_c:.6g}", gamma, header)
 
 
-def _write_param_file(path, coeff, pair, gamma, header):
+def _write_param_file(path, coeff, pair, gamma, header, fcm=None):
     lines = [("# " + h).rstrip() for h in header.strip().splitlines()] if header else []
     lines += [
         "# Use: bond_style dem/concrete (or dem/link with: variable concrete_style index link),",
         "# optionally variable concrete_type index N, then include this file before create_links,",
         "# and create the links with gamma ${concrete_gamma}.",
         f"variable        concrete_gamma index {gamma:.6g}",
+        *([f"variable        concrete_fcm index {fcm:.6g}"] if fcm is not None else []),
         "variable        concrete_type index 1",
         "variable        concrete_style index concrete",
         f'variable        concrete_coeff string "{coeff}"',

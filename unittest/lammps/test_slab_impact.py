@@ -203,3 +203,14 @@ def test_other_scene_flat_impactor_corner_supports(tmp_path):
     assert s["impactor_mass_kg"] == pytest.approx(20, rel=1e-3)
     assert s["impactor_initial_velocity_m_s"] == pytest.approx(-5, abs=1e-6)
     assert not s["perforation"]
+
+
+def test_parameter_file_without_fcm_is_refused(tmp_path):
+    # the rate law and the interface take the concrete's f_cm from the parameter file: a set
+    # without it is refused, not run with another concrete's strength
+    src = open(os.path.join(EXAMPLES, "common", "c30_37_slab.in")).read()
+    p = tmp_path / "old_set.in"
+    p.write_text("".join(x for x in src.splitlines(True) if "concrete_fcm" not in x))
+    with pytest.raises(RuntimeError, match="old_set.in does not define concrete_fcm: add the line variable concrete_fcm index F"):
+        run_lmp(os.path.join(CASE, "in.slab"), CASE, 1, {"gen": GEN, "concrete_params": str(p), "results": str(tmp_path)},
+                log=str(tmp_path / "log"), timeout=300)

@@ -5,6 +5,7 @@ and G_f within 15 % of the fib MC2010 targets, sigma_c/sigma_t in [8, 14], and t
 (doc/calibration.rst). One direct tension and one compression run, about 1 minute on one core.
 The other shipped strength classes (C20/25) are only read back and compared (a few seconds)."""
 import os
+import re
 
 import numpy as np
 import pytest
@@ -41,7 +42,7 @@ def test_params_file_sets_both_bond_styles(tmp_path):
     from lammps import lammps
     p = tmp_path / "p.in"
     vt.write_params(str(p), E=30e9, nu=0.2, T=2e6, C0=20e6, phi_i=20, phi_c=30, zeta=10,
-                    hentz=(3.0, 2.5, 3.5), gamma=1.3)
+                    hentz=(3.0, 2.5, 3.5), gamma=1.3, fcm=45e6)
     for style, law in (("dem/concrete", "concrete"), ("dem/link", "link")):
         lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
         for cmd in ("units si", "atom_style bpm/sphere", "newton on off",
@@ -52,7 +53,21 @@ def test_params_file_sets_both_bond_styles(tmp_path):
                     "variable concrete_type index 2", f"include {p}"):
             lmp.command(cmd)
         assert float(lmp.extract_variable("concrete_gamma")) == pytest.approx(1.3)
+        assert float(lmp.extract_variable("concrete_fcm")) == 45e6
         lmp.close()
+
+
+def test_shipped_sets_define_the_fcm_of_their_targets():
+    # the inputs take the rate law's and the interface's f_cm from the set (concrete_fcm): it
+    # must be the compressive strength the set was identified for (its header's target)
+    common = os.path.join(EXAMPLES, "common")
+    files = [f for f in sorted(os.listdir(common)) if "concrete_coeff string" in open(os.path.join(common, f)).read()]
+    assert len(files) >= 4
+    for f in files:
+        s = open(os.path.join(common, f)).read()
+        target = float(re.search(r"targets: .*sigma_c ([0-9.e+]+) Pa", s).group(1))
+        fcm = re.findall(r"^variable +concrete_fcm index (\S+)$", s, re.M)
+        assert [float(x) for x in fcm] == [target], f
 
 
 @pytest.fixture(scope="module")
