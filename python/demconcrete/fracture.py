@@ -48,6 +48,45 @@ def notched_beam(folder_or_csv, ligament_area, tail_from=0.5):
                                     if "w_damping" in ts else None)}
 
 
+def link_constants(coeff):
+    """{'E_mu', 'rs', 'T', 'zeta'} of a concrete link's coefficients (the concrete_coeff string
+    of a parameter file: 'micro E_mu rs T C0 phi_i phi_c zeta ...' or 'macro E nu T C0 phi_i
+    phi_c zeta [hentz a b c] ...'); macro is converted with the inverted Hentz relations of
+    bond_style dem/concrete (rs = (1 - a nu)/(1 + nu), E_mu = E (a + rs)/(b + c rs), defaults
+    a, b, c = 2.5, 2.0, 2.65)."""
+    w = coeff.split()
+    E, x, T, zeta = float(w[1]), float(w[2]), float(w[3]), float(w[7])
+    if w[0] == "micro":
+        return {"E_mu": E, "rs": x, "T": T, "zeta": zeta}
+    if w[0] != "macro":
+        raise ValueError(f"{coeff!r}: neither micro nor macro")
+    a, b, c = (float(v) for v in w[w.index("hentz") + 1:w.index("hentz") + 4]) if "hentz" in w else (2.5, 2.0, 2.65)
+    rs = (1 - a * x) / (1 + x)
+    return {"E_mu": E * (a + rs) / (b + c * rs), "rs": rs, "T": T, "zeta": zeta}
+
+
+def broken_link_energy(data, breaks, coeff, mode=1, surface="min"):
+    """The energy the links broken in one mode (default 1, tension) took to break, each its
+    whole envelope G_link = 0.5 T S (1 + zeta) T D0 / E_mu (bond_style dem/concrete without the
+    rate option; S = pi min(R)^2, or pi ((Ri+Rj)/2)^2 with surface='mean'; D0 the distance in
+    the data file, where create_links made the links). data: the data file; breaks: the
+    breaks/local dump; coeff: the concrete_coeff string. Returns (number of links, J). Set
+    against the test's link fracture work (compute dem/energy), it separates the energy of the
+    crack, the links that broke, from that of the links that softened and did not break."""
+    from .io import read_breaks, read_data_atoms
+    k = link_constants(coeff)
+    at = read_data_atoms(data)
+    b = read_breaks(breaks)
+    b = b[b[:, 3] == mode]
+    i = np.searchsorted(at["id"], b[:, 0].astype(int))
+    j = np.searchsorted(at["id"], b[:, 1].astype(int))
+    ri, rj = at["radius"][i], at["radius"][j]
+    r = np.minimum(ri, rj) if surface == "min" else 0.5 * (ri + rj)
+    D0 = np.linalg.norm(at["x"][i] - at["x"][j], axis=1)
+    G = 0.5 * k["T"] ** 2 * (1 + k["zeta"]) * np.pi * r ** 2 * D0 / k["E_mu"]
+    return int(len(b)), float(G.sum())
+
+
 def ligament_area_from_log(log):
     """The ligament area in.notched_beam prints ('in.notched_beam: ligament_area A m2')."""
     with open(log) as f:

@@ -209,6 +209,32 @@ def dump_files(folder, prefix):
     return sorted(found)
 
 
+def read_data_atoms(path):
+    """The Atoms section of a LAMMPS data file of atom_style bpm/sphere (id molecule type
+    diameter density x y z): {'id', 'type', 'radius', 'x'} arrays (x: N x 3), sorted by id."""
+    rows, inside = [], False
+    with open(path) as f:
+        for line in f:
+            w = line.split("#")[0].split()
+            if not inside:
+                inside = line.startswith("Atoms")
+                if inside and "bpm/sphere" not in line and "#" in line:
+                    raise ValueError(f"{path}: {line.strip()}: not atom_style bpm/sphere")
+                continue
+            if not w:
+                if rows:
+                    break
+                continue
+            if not w[0].lstrip("-").isdigit():
+                break
+            rows.append([float(v) for v in w[:8]])
+    if not rows:
+        raise ValueError(f"{path}: no Atoms section")
+    a = np.array(rows)
+    a = a[np.argsort(a[:, 0])]
+    return {"id": a[:, 0].astype(int), "type": a[:, 2].astype(int), "radius": 0.5 * a[:, 3], "x": a[:, 5:8]}
+
+
 def read_breaks(path):
     """All broken-link records of a breaks/local dump, as one array with columns
     id1 id2 time mode x y z (mode 1 tension, 2 shear, 3 remnant separated); the dump must list
