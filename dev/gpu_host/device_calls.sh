@@ -214,7 +214,8 @@ if [ "$CALL" = 8 ]; then
     -var bar_d 0.0095 -var bar_z 0.0205 -var bar_dz 0.0095 -var bar_r 0.00475 -var bar_ls 0.0095 \
     -var steel_fy 489e6 -var bar_rib 0.00475 -var support corners -var support_r 0.05 \
     -var impactor hard -var impactor_shape box -var impactor_d 0.3 -var impactor_mass 150 \
-    -var v0 8 -var gap 0.001 -var time 0.03; stamp th2_1; pack
+    -var v0 8 -var gap 0.001 -var time 0.03 \
+    -var concrete_params ../common/hrynyk_th2_slab.in -var rate_max 3.5; stamp th2_1; pack
   for s in 0.19; do while [ ! -f /tmp/dem-specimen-$s.done ] && [ $(left) -gt 150 ]; do sleep 2; done; done
   [ $(left) -gt 120 ] && bench $BB 0.19 3 300 big cpu1,gpu_det,gpu_atomic
 fi
