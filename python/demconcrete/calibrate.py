@@ -370,13 +370,16 @@ def _write_markdown(a, name, out, res, t_cal, c_cal, checks, qs, braz, path, pre
                             for c in checks) + " |")
     L.append(f"| G_f from the curve (upper bound, see below) | | {_unit('Gf', out['achieved']['Gf_curve'])} | " +
              " | ".join(_unit('Gf', c['measured']['Gf_curve']) for c in checks) + " |")
+    L.append(f"| G_f of the crack (the links broken in tension) | | {_unit('Gf', out['achieved']['Gf_crack'])} | " +
+             " | ".join(_unit('Gf', c['measured']['Gf_crack']) for c in checks) + " |")
     L.append(f"| sigma_c / sigma_t | {tg['sigma_c'] / tg['sigma_t']:.2f} | {out['ratio_c_t']:.2f} | " +
              " | ".join(f"{c['measured']['sigma_c'] / c['measured']['sigma_t']:.2f}" for c in checks) + " |")
     L.append(f"| density | {tg['density']:.0f} kg/m³ | {out['density']:.0f} kg/m³ | | ")
     L += ["", "E and nu are measured in compression between 10 and 40 % of the peak, from a "
           "linear regression of the DE displacements of the gauge region (middle half of the "
           "height, 1.5 Rmax inside the faces). G_f is the fracture work dissipated by the links "
-          "(softening and rupture) per cross-section in direct tension; the area under the "
+          "(softening and rupture) per cross-section in direct tension, the crack's G_f the part of "
+          "it the links broken in tension took (demconcrete.fracture.broken_link_energy); the area under the "
           "platen stress versus crack-opening curve is larger because the unstable part of the "
           "post-peak (the specimen's elastic energy released faster than the crack can absorb it "
           "under platen control) is dissipated by the local damping (doc/developer.md).", ""]

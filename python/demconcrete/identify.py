@@ -23,6 +23,7 @@ The command-line interface is python -m demconcrete.calibrate (calibrate.py).
 import json
 import math
 import os
+import re
 
 import numpy as np
 
@@ -101,6 +102,11 @@ def _measure(data, params, workdir, tag, log, rates=None):
     ca = vt.analyse(c, lo=0.1, hi=0.4)    # E, nu: secant range 10-40 % of fc (EN 12390-13 like)
     m = {"E": ca["E"], "nu": ca["nu"], "sigma_c": c["peak"], "sigma_t": t["peak"],
          "Gf": t["Gf_links"], "Gf_curve": t["Gf"], "E_tension": t["E"]}
+    # the part of the link work that the crack's links took (those broken in tension), per
+    # section: Gf also counts the links that softened and did not break, all over the prism
+    from .fracture import broken_link_energy
+    coeff = re.search(r'concrete_coeff string "([^"]+)"', open(params).read()).group(1)
+    m["Gf_crack"] = broken_link_energy(data, os.path.join(workdir, f"tension_{tag}.breaks"), coeff)[1] / t["area"]
     return m, t, c
 
 

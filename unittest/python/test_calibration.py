@@ -91,6 +91,8 @@ def test_c30_37_on_fresh_packing(fresh):
     assert m["sigma_t"] == pytest.approx(tg["sigma_t"], rel=0.05)
     assert m["Gf"] == pytest.approx(tg["Gf"], rel=0.15)
     assert 8 <= m["sigma_c"] / m["sigma_t"] <= 14
+    # the crack's links are a part of all the links that did work
+    assert 0 < m["Gf_crack"] < m["Gf"]
 
 
 def test_c30_37_failure_modes(fresh):
