@@ -63,3 +63,19 @@ def test_input_scripts_give_shell_mkdir_no_options():
             if w[:2] == ["shell", "mkdir"] and any(a.startswith("-") for a in w[2:]):
                 bad.append(f"{f}:{k}: {line.strip()}")
     assert not bad, "\n".join(bad)
+
+
+def test_user_text_speaks_of_the_software_only():
+    # README, doc/ and examples/ describe the software and its physics, not how it was made:
+    # no issue or session numbers, no words about the machines lent for its testing
+    dev = re.compile(r"\bissues? [0-9]+|\bsessions? [0-9]+|\blent\b|\bleases?\b", re.I)
+    files = subprocess.run(["git", "-C", REPO, "ls-files", "doc", "README.md", "examples"],
+                           capture_output=True, text=True).stdout.split()
+    bad = []
+    for f in files:
+        if not f.endswith((".md", ".rst", ".txt")) and not os.path.basename(f).startswith("in."):
+            continue
+        for k, line in enumerate(open(os.path.join(REPO, f), encoding="utf-8"), 1):
+            if dev.search(line):
+                bad.append(f"{f}:{k}: {line.strip()[:100]}")
+    assert not bad, "\n".join(bad)
