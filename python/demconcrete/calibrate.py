@@ -20,6 +20,7 @@ import numpy as np
 
 from . import identify as idf
 from . import virtual_tests as vt
+from .io import read_data_atoms
 from .specimen import generate
 
 
@@ -39,18 +40,8 @@ def _disc(workdir, seed, a, program=None):
 
 def data_density(path, volume):
     """Mass of the DEs of a generator data file over the container volume."""
-    m = 0.0
-    with open(path) as f:
-        atoms = False
-        for line in f:
-            if line.startswith("Atoms"):
-                atoms = True
-                continue
-            w = line.split()
-            if atoms and len(w) >= 7:
-                d, rho = float(w[3]), float(w[4])
-                m += rho * np.pi * d ** 3 / 6
-    return m / volume
+    a = read_data_atoms(path)
+    return float(np.sum(a["density"] * 4.0 / 3.0 * np.pi * a["radius"] ** 3)) / volume
 
 
 def check_packing(data, params, workdir, tag, targets, log):

@@ -211,7 +211,8 @@ def dump_files(folder, prefix):
 
 def read_data_atoms(path):
     """The Atoms section of a LAMMPS data file of atom_style bpm/sphere (id molecule type
-    diameter density x y z): {'id', 'type', 'radius', 'x'} arrays (x: N x 3), sorted by id."""
+    diameter density x y z): {'id', 'type', 'radius', 'density', 'x'} arrays (x: N x 3), sorted by
+    id."""
     rows, inside = [], False
     with open(path) as f:
         for line in f:
@@ -232,7 +233,8 @@ def read_data_atoms(path):
         raise ValueError(f"{path}: no Atoms section")
     a = np.array(rows)
     a = a[np.argsort(a[:, 0])]
-    return {"id": a[:, 0].astype(int), "type": a[:, 2].astype(int), "radius": 0.5 * a[:, 3], "x": a[:, 5:8]}
+    return {"id": a[:, 0].astype(int), "type": a[:, 2].astype(int), "radius": 0.5 * a[:, 3],
+            "density": a[:, 4], "x": a[:, 5:8]}
 
 
 def read_breaks(path):
