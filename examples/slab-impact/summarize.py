@@ -62,6 +62,8 @@ def summarize(res):
     ke0 = float(ts["ke"][0])
     balance = dc.energy_balance_series(ts)
     imax = int(np.argmax(ts["penetration"]))
+    # the supports' summed upward force on the slab (time series written before it lack it)
+    ipeak = int(np.argmax(ts["reaction"])) if "reaction" in ts else None
     dmax = float(np.max(ts["deflection"]))
     modes = dc.breaks_by_mode(breaks)
     # perforation, plug, scabbing and spalling from the fragments (demconcrete.impact): the last
@@ -107,9 +109,8 @@ def summarize(res):
         "energy_terms_J": {n: float(ts[n][-1]) for n in ("e_links", "e_contacts", "w_fracture", "w_friction",
                                                           "w_damping", "ke", "ke_rot", "w_plastic")},
         "gravity_work_J": float(ts["e_gravity"][0] - ts["e_gravity"][-1]),
-        # the supports' summed upward force on the slab (None for time series without it)
-        "support_reaction_peak_N": float(ts["reaction"].max()) if "reaction" in ts else None,
-        "support_reaction_peak_time_s": float(ts["time"][np.argmax(ts["reaction"])]) if "reaction" in ts else None,
+        "support_reaction_peak_N": float(ts["reaction"][ipeak]) if ipeak is not None else None,
+        "support_reaction_peak_time_s": float(ts["time"][ipeak]) if ipeak is not None else None,
     }
     return s, ts, breaks, balance, last, des_files, link_files
 

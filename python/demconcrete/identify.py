@@ -28,6 +28,7 @@ import re
 import numpy as np
 
 from . import virtual_tests as vt
+from .fracture import broken_link_energy
 
 
 def mc2010_targets(fck, nu=0.2, density=2400.0):
@@ -104,7 +105,6 @@ def _measure(data, params, workdir, tag, log, rates=None):
          "Gf": t["Gf_links"], "Gf_curve": t["Gf"], "E_tension": t["E"]}
     # the part of the link work that the crack's links took (those broken in tension), per
     # section: Gf also counts the links that softened and did not break, all over the prism
-    from .fracture import broken_link_energy
     coeff = re.search(r'concrete_coeff string "([^"]+)"', open(params).read()).group(1)
     m["Gf_crack"] = broken_link_energy(data, os.path.join(workdir, f"tension_{tag}.breaks"), coeff)[1] / t["area"]
     return m, t, c
