@@ -16,6 +16,20 @@ OUTSIDE = re.compile(r"physics\.md|design/validation\.md|architecture\.md|lammps
                      r"seed-paper|\.\./reference/")
 
 
+def _tracked_lines(paths, keep):
+    """(file, line number, line) of the text files git tracks under paths for which keep(file)."""
+    files = subprocess.run(["git", "-C", REPO, "ls-files", *paths], capture_output=True, text=True).stdout.split()
+    for f in files:
+        if not keep(f):
+            continue
+        try:
+            text = open(os.path.join(REPO, f), encoding="utf-8").read()
+        except (UnicodeDecodeError, FileNotFoundError):
+            continue
+        for k, line in enumerate(text.splitlines(), 1):
+            yield f, k, line
+
+
 def test_sphinx_html_without_warnings(tmp_path):
     try:
         import sphinx  # noqa: F401
@@ -33,35 +47,21 @@ def test_sphinx_html_without_warnings(tmp_path):
 
 
 def test_no_pointer_outside_the_repository():
-    files = subprocess.run(["git", "-C", REPO, "ls-files", "doc", "README.md", "examples", "python", "src", "lib",
-                            "tools", "bench/*.py", "unittest"], capture_output=True, text=True).stdout.split()
-    bad = []
-    for f in files:
-        if f.endswith((".png", ".data", ".json", ".xz", ".gz")) or f == "unittest/build/test_docs.py":
-            continue
-        try:
-            text = open(os.path.join(REPO, f), encoding="utf-8").read()
-        except (UnicodeDecodeError, FileNotFoundError):
-            continue
-        for k, line in enumerate(text.splitlines(), 1):
-            if OUTSIDE.search(line):
-                bad.append(f"{f}:{k}: {line.strip()[:100]}")
+    paths = ("doc", "README.md", "examples", "python", "src", "lib", "tools", "bench/*.py", "unittest")
+    keep = lambda f: not f.endswith((".png", ".data", ".json", ".xz", ".gz")) and f != "unittest/build/test_docs.py"
+    bad = [f"{f}:{k}: {line.strip()[:100]}" for f, k, line in _tracked_lines(paths, keep) if OUTSIDE.search(line)]
     assert not bad, "\n".join(bad)
 
 
 def test_input_scripts_give_shell_mkdir_no_options():
     # LAMMPS's `shell mkdir` makes every argument a directory (its parents too, like mkdir -p):
     # an option such as -p becomes a directory named "-p" next to the input
-    files = subprocess.run(["git", "-C", REPO, "ls-files", "examples", "unittest", "bench"],
-                           capture_output=True, text=True).stdout.split()
+    keep = lambda f: os.path.basename(f).startswith("in.") or f.endswith(".in")
     bad = []
-    for f in files:
-        if not (os.path.basename(f).startswith("in.") or f.endswith(".in")):
-            continue
-        for k, line in enumerate(open(os.path.join(REPO, f), encoding="utf-8"), 1):
-            w = line.split("#")[0].split()
-            if w[:2] == ["shell", "mkdir"] and any(a.startswith("-") for a in w[2:]):
-                bad.append(f"{f}:{k}: {line.strip()}")
+    for f, k, line in _tracked_lines(("examples", "unittest", "bench"), keep):
+        w = line.split("#")[0].split()
+        if w[:2] == ["shell", "mkdir"] and any(a.startswith("-") for a in w[2:]):
+            bad.append(f"{f}:{k}: {line.strip()}")
     assert not bad, "\n".join(bad)
 
 
@@ -69,13 +69,7 @@ def test_user_text_speaks_of_the_software_only():
     # README, doc/ and examples/ describe the software and its physics, not how it was made:
     # no issue or session numbers, no words about the machines lent for its testing
     dev = re.compile(r"\bissues? [0-9]+|\bsessions? [0-9]+|\blent\b|\bleases?\b", re.I)
-    files = subprocess.run(["git", "-C", REPO, "ls-files", "doc", "README.md", "examples"],
-                           capture_output=True, text=True).stdout.split()
-    bad = []
-    for f in files:
-        if not f.endswith((".md", ".rst", ".txt")) and not os.path.basename(f).startswith("in."):
-            continue
-        for k, line in enumerate(open(os.path.join(REPO, f), encoding="utf-8"), 1):
-            if dev.search(line):
-                bad.append(f"{f}:{k}: {line.strip()[:100]}")
+    keep = lambda f: f.endswith((".md", ".rst", ".txt")) or os.path.basename(f).startswith("in.")
+    bad = [f"{f}:{k}: {line.strip()[:100]}" for f, k, line in _tracked_lines(("doc", "README.md", "examples"), keep)
+           if dev.search(line)]
     assert not bad, "\n".join(bad)

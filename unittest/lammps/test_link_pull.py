@@ -21,14 +21,30 @@ def envelope(delta, zeta):
     return max(0.0, T * S - KN / zeta * (delta - DEL_EL))
 
 
-def make_pair(zeta):
-    lmp = new_lammps()
-    commands(lmp, f"""
+# the set-up and the kinematic drive of every pulled pair: DE 1 held, DE 2 moved by its velocity
+HEAD = """
 units si
 atom_style bpm/sphere
 boundary f f f
 newton on off
 comm_modify vel yes
+"""
+DRIVE = """
+group one id 1
+group two id 2
+compute en all dem/energy
+compute links all dem/links
+fix integ all nve
+fix f1 one setforce 0 0 0
+fix f2 two setforce 0 0 0
+velocity all set 0 0 0
+timestep 1e-7
+"""
+
+
+def make_pair(zeta):
+    lmp = new_lammps()
+    commands(lmp, HEAD + f"""
 region box block -0.05 0.05 -0.05 0.05 -0.05 0.05
 create_box 1 box bond/types 1 extra/bond/per/atom 2 extra/special/per/atom 2
 create_atoms 1 single 0 0 0
@@ -41,17 +57,7 @@ pair_coeff * * micro {E} {RS} 30
 bond_style dem/concrete
 bond_coeff 1 micro {E} {RS} {T} {C0} 20 30 {zeta}
 create_links all all gamma 1.3 link 1 1 1
-group one id 1
-group two id 2
-compute en all dem/energy
-compute links all dem/links
-fix integ all nve
-fix f1 one setforce 0 0 0
-fix f2 two setforce 0 0 0
-velocity all set 0 0 0
-timestep 1e-7
-run 0
-""")
+""" + DRIVE + "run 0\n")
     return lmp
 
 
@@ -120,20 +126,15 @@ def test_broken_link_energy_of_a_macro_link(tmp_path):
     from demconcrete.fracture import broken_link_energy, link_constants
     r1, r2, d0 = 0.006, 0.004, 0.0108
     data = tmp_path / "pair.data"
-    data.write_text(f"pair\n\n2 atoms\n1 atom types\n1 bond types\n\n-0.05 0.05 xlo xhi\n-0.05 0.05 ylo ylo\n"
-                    .replace("ylo ylo", "ylo yhi") + "-0.05 0.05 zlo zhi\n\n"
+    data.write_text("pair\n\n2 atoms\n1 atom types\n1 bond types\n\n-0.05 0.05 xlo xhi\n-0.05 0.05 ylo yhi\n"
+                    "-0.05 0.05 zlo zhi\n\n"
                     f"Atoms # bpm/sphere\n\n2 0 1 {2*r2} 3800 {d0} 0 0\n1 0 1 {2*r1} 3800 0 0 0\n")
     coeff = "macro 36e9 0.15 2.5e6 24e6 20 30 5.8 hentz 3.86 3.19 5.28"
     k = link_constants(coeff)
     # rs = (1 - 3.86 0.15) / 1.15, E_mu = 36e9 (3.86 + rs) / (3.19 + 5.28 rs), by hand
     assert k["rs"] == pytest.approx(0.366087, rel=1e-5) and k["E_mu"] == pytest.approx(29.6976e9, rel=1e-5)
     lmp = new_lammps()
-    commands(lmp, f"""
-units si
-atom_style bpm/sphere
-boundary f f f
-newton on off
-comm_modify vel yes
+    commands(lmp, HEAD + f"""
 read_data {data} extra/bond/per/atom 2 extra/special/per/atom 2
 special_bonds lj 0 1 1 coul 1 1 1
 pair_style dem/contact
@@ -141,15 +142,8 @@ pair_coeff * * macro 36e9 0.15 30 hentz 3.86 3.19 5.28
 bond_style dem/concrete breaks/local brk 1
 bond_coeff 1 {coeff}
 create_links all all gamma 1.3 link 1 1 1
-compute en all dem/energy
-group one id 1
-group two id 2
-fix integ all nve
-fix f1 one setforce 0 0 0
-fix f2 two setforce 0 0 0
-velocity all set 0 0 0
+""" + DRIVE + f"""
 velocity two set 0.5 0 0
-timestep 1e-7
 dump b all local 1 {tmp_path}/breaks.dump f_brk[1] f_brk[2] f_brk[3] f_brk[4] f_brk[5] f_brk[6] f_brk[7]
 run 400
 """)

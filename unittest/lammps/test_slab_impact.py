@@ -71,16 +71,15 @@ def test_reduced_slab_impact(tmp_path):
     assert s["main_body_des"] > 0.9 * (c["concrete"] + c["steel"])
     assert 0.000395 < s["time_s"] < 0.00044 and s["steps"] % 50 == 0
     assert s["gravity_work_J"] > 0
-    # the supports' reaction: at step 0 only the weight of the support DEs themselves (no link is
-    # stretched yet), later the slab's weight and the impact reach them
-    ts0 = dc.read_timeseries(str(res / "timeseries.csv"))
-    w_support = 9.81 * float(re.search(r"support mass ([0-9.eE+-]+) kg", log).group(1))
-    assert ts0["reaction"][0] == pytest.approx(w_support, rel=1e-6)
-    assert s["support_reaction_peak_N"] == pytest.approx(ts0["reaction"].max()) and s["support_reaction_peak_N"] > w_support
 
     # every output file exists and parses
     ts = dc.read_timeseries(str(res / "timeseries.csv"))
     assert len(ts["time"]) > 10 and np.all(np.diff(ts["time"]) > 0)
+    # the supports' reaction: at step 0 only the weight of the support DEs themselves (no link is
+    # stretched yet), later the slab's weight and the impact reach them
+    w_support = 9.81 * float(re.search(r"support mass ([0-9.eE+-]+) kg", log).group(1))
+    assert ts["reaction"][0] == pytest.approx(w_support, rel=1e-6)
+    assert s["support_reaction_peak_N"] == pytest.approx(ts["reaction"].max()) and s["support_reaction_peak_N"] > w_support
     assert ts["vz_impactor"][-1] == pytest.approx(s["impactor_residual_velocity_m_s"])
     des = dc.dump_files(str(res), "des")
     links = dc.dump_files(str(res), "links")
