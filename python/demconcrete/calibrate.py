@@ -79,6 +79,11 @@ def _unit(k, v):
     return f"{v:.3f}"
 
 
+def softening_keyword(words):
+    """The bond_coeff keyword of --softening: "" for linear (the law's default)."""
+    return "" if words == ["linear"] else "softening " + " ".join(words)
+
+
 def check_arguments(ap, a):
     """Every argument checked before any work (ap.error exits with status 2 and the message)."""
     if a.fck is not None and not (5.0 <= a.fck <= 150.0):
@@ -113,6 +118,16 @@ def check_arguments(ap, a):
         ap.error(f"--max-iter must be >= 1, got {a.max_iter}")
     if a.data and not os.path.isfile(a.data):
         ap.error(f"--data {a.data}: no such file")
+    w = a.softening
+    if w != ["linear"]:
+        try:
+            psi, rho = (float(v) for v in w[1:]) if w[0] == "bilinear" and len(w) == 3 else (None, None)
+        except ValueError:
+            psi = rho = None
+        if psi is None:
+            ap.error(f"--softening {' '.join(w)}: expected linear or bilinear PSI RHO (e.g. bilinear 0.2 5)")
+        if not (rho > 1 and 0 < psi <= (rho - 1) / rho):
+            ap.error(f"--softening bilinear {psi:g} {rho:g}: need RHO > 1 and 0 < PSI <= (RHO - 1)/RHO")
 
 
 def main(argv=None):
@@ -144,6 +159,9 @@ def main(argv=None):
     ap.add_argument("--report-name", default="report.md", help="file name of the report (figures get its stem as prefix)")
     ap.add_argument("--check-seeds", type=int, nargs="*", default=[2])
     ap.add_argument("--program", help="dem_specimen binary")
+    ap.add_argument("--softening", nargs="+", default=["linear"], metavar="SHAPE",
+                    help="the links' tensile softening: linear (default) or bilinear PSI RHO "
+                    "(fib MC2010's crack law: bilinear 0.2 5); zeta is identified for it")
     a = ap.parse_args(argv)
     check_arguments(ap, a)
     if a.fck is not None:
@@ -172,7 +190,8 @@ def main(argv=None):
                 f"links per DE (bulk) {rep['links']['mean_links_bulk']:.2f}")
         rep = reps[0]
     res = idf.identify(data, targets, a.workdir, phi_i=a.phi_i, phi_c=a.phi_c, gamma=a.gamma,
-                       hentz=a.hentz, max_iter=a.max_iter, log=log)
+                       hentz=a.hentz, max_iter=a.max_iter, log=log,
+                       softening=softening_keyword(a.softening))
     p = res["params"]
     ach = res["achieved"]
     rows = " ".join(f"{k} {_unit(k, ach[k])} ({_fmt_err(k, res['errors'][k])})"

@@ -176,8 +176,10 @@ STEP_LIMITS = np.array([0.2, 0.08, 0.7, 0.8, 0.6])
 
 
 def identify(data, targets, workdir, phi_i=20.0, phi_c=30.0, gamma=1.35, start=None,
-             hentz=None, max_iter=12, log=print):
+             hentz=None, max_iter=12, log=print, softening=""):
     """Identify (E, nu input with fitted a, b, c; T, C0, zeta) for the targets on a packing.
+    softening: the bond_coeff softening keyword of the links ("" or "softening linear": linear;
+    "softening bilinear psi rho"), kept fixed; zeta sets the fracture work for either shape.
 
     Returns a dict: hentz constants, elastic runs, the iteration history, the final parameters
     (keyword arguments of virtual_tests.write_params), achieved values and errors."""
@@ -192,7 +194,7 @@ def identify(data, targets, workdir, phi_i=20.0, phi_c=30.0, gamma=1.35, start=N
     # physically guessed Jacobian (see the module docstring and doc/calibration.rst)
     lch_t = targets["E"] * targets["Gf"] / targets["sigma_t"] ** 2
     ratio_t = targets["sigma_c"] / targets["sigma_t"]
-    p = {"phi_i": phi_i, "phi_c": phi_c, "hentz": tuple(hentz), "gamma": gamma}
+    p = {"phi_i": phi_i, "phi_c": phi_c, "hentz": tuple(hentz), "gamma": gamma, "extra": softening}
 
     def to_x(q):
         return np.array([math.log(q["E"]), q["nu"], math.log(q["T"]), math.log(1 + q["zeta"]),

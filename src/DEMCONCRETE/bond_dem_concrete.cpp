@@ -36,11 +36,13 @@ BondDEMConcrete::~BondDEMConcrete()
 // links can stretch to the rupture opening (remnants: to the open factor) before they go
 double BondDEMConcrete::max_link_stretch(const demc::ConcreteParams &p)
 {
-  // rupture opening at DIF d: (1 + zeta_d) d T/E_mu = (1 + zeta) d^(m-1) T/E_mu, largest at
-  // dif_max for m > 1, at d = 1 for m <= 1
+  // rupture opening at DIF d (linear): (1 + zeta_d) d T/E_mu = (1 + zeta) d^(m-1) T/E_mu,
+  // largest at dif_max for m > 1, at d = 1 for m <= 1; bilinear: the same times the ratio of
+  // its rupture opening to the linear one's, which grows with zeta_d and so is largest at d = 1
   double dif_factor = 1.0;
   if (p.rate && p.rate_energy > 1.0) dif_factor = std::pow(p.dif_max, p.rate_energy - 1.0);
-  double stretch = 1.0 + (1.0 + p.zeta) * p.T * dif_factor / p.E;
+  const double shape = demc::rupture_opening(1.0, p.zeta, p.soft_psi, p.soft_rho) / (1.0 + p.zeta);
+  double stretch = 1.0 + (1.0 + p.zeta) * p.T * dif_factor / p.E * shape;
   if (p.remnant == demc::REMNANT_ALL) stretch = std::fmax(stretch, p.remnant_open);
   return stretch;
 }
@@ -65,7 +67,7 @@ bool BondDEMConcrete::history_intact(int, const double *h) const
 /* ----------------------------------------------------------------------
    bond_coeff N micro E_mu rs T C0 phi_i phi_c zeta [keywords]
    bond_coeff N macro E nu T C0 phi_i phi_c zeta [hentz a b c] [keywords]
-   keywords: remnant none|shear|all [open], coupling yes|no,
+   keywords: softening linear|bilinear psi rho, remnant none|shear|all [open], coupling yes|no,
              rotation free|blocked|mtl [beta_r eta_r beta_tw eta_tw],
              rate fc tau dif_max (strain-rate dependence of T and of the fracture energy),
              rate_law malvar|mc2010, rate_energy m
@@ -125,6 +127,32 @@ demc::ConcreteParams BondDEMConcrete::parse_coeff(LAMMPS *lmp, int narg, char **
         error->all(FLERR, "Bond dem/concrete: hentz constants must be > 0, got {} {} {}",
                    arg[iarg + 1], arg[iarg + 2], arg[iarg + 3]);
       iarg += 4;
+    } else if (strcmp(arg[iarg], "softening") == 0) {
+      if (iarg + 2 > narg)
+        error->all(FLERR, "Bond dem/concrete: softening needs linear or bilinear psi rho");
+      if (strcmp(arg[iarg + 1], "linear") == 0) {
+        p.soft_psi = 0.0;
+        p.soft_rho = 1.0;
+        iarg += 2;
+      } else if (strcmp(arg[iarg + 1], "bilinear") == 0) {
+        if (iarg + 4 > narg)
+          error->all(FLERR, "Bond dem/concrete: softening bilinear needs psi rho (the kink's force "
+                     "over the strength, the rupture opening over the kink's; fib MC2010: 0.2 5)");
+        p.soft_psi = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+        p.soft_rho = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+        if (!(p.soft_rho > 1.0))
+          error->all(FLERR, "Bond dem/concrete: softening bilinear rho must be > 1, got {}",
+                     arg[iarg + 3]);
+        // a tail steeper than the first branch would not be a bilinear softening
+        if (!(p.soft_psi > 0.0 && p.soft_psi <= (p.soft_rho - 1.0) / p.soft_rho))
+          error->all(FLERR, "Bond dem/concrete: softening bilinear psi {} not in (0, {:.6g}] = "
+                     "(0, (rho - 1)/rho] for rho {}", arg[iarg + 2], (p.soft_rho - 1.0) / p.soft_rho,
+                     arg[iarg + 3]);
+        iarg += 4;
+      } else {
+        error->all(FLERR, "Bond dem/concrete: softening must be linear or bilinear, got {}",
+                   arg[iarg + 1]);
+      }
     } else if (strcmp(arg[iarg], "remnant") == 0) {
       if (iarg + 2 > narg) error->all(FLERR, "Bond dem/concrete: remnant needs none, shear or all");
       if (strcmp(arg[iarg + 1], "none") == 0) {
@@ -212,7 +240,8 @@ demc::ConcreteParams BondDEMConcrete::parse_coeff(LAMMPS *lmp, int narg, char **
       rate_extra = arg[iarg];
       iarg += 2;
     } else {
-      DEMC::unknown_keyword(lmp, "Bond dem/concrete", arg[iarg], "hentz, remnant, rotation, coupling, rate");
+      DEMC::unknown_keyword(lmp, "Bond dem/concrete", arg[iarg],
+                            "hentz, softening, remnant, rotation, coupling, rate");
     }
   }
 

@@ -36,6 +36,10 @@ namespace DEMC {
     DEMC_REQUIRE(p.tan_phi_i >= 0, "tan phi_i", p.tan_phi_i, ">= 0");
     DEMC_REQUIRE(p.tan_phi_c >= 0, "tan phi_c", p.tan_phi_c, ">= 0");
     DEMC_REQUIRE(p.zeta >= 0, "zeta", p.zeta, ">= 0");
+    if (p.soft_rho > 1) {
+      DEMC_REQUIRE(p.soft_psi > 0 && p.soft_psi <= (p.soft_rho - 1) / p.soft_rho, "softening psi",
+                   p.soft_psi, "in (0, (rho - 1)/rho]");
+    }
     if (p.rate) {
       DEMC_REQUIRE(p.rate_tau > 0, "rate tau", p.rate_tau, "> 0");
       DEMC_REQUIRE(p.dif_max >= 1, "rate dif_max", p.dif_max, ">= 1");

@@ -54,6 +54,12 @@ COEFFS = [
     ("bond_coeff 1 macro 30e9 0.2 3.5e6 10e6 20 30 4 rate 38e6 1e-5 6", "rate dif_max 6 is above (1 + zeta)^(1/(2 - m)) = 2.92402"),
     ("bond_coeff 1 macro 30e9 0.2 3.5e6 10e6 20 30 4 rate 38e6 1e-5 6 rate_energy 1", "rate dif_max 6 is above (1 + zeta)^(1/(2 - m)) = 5 "),
     ("bond_coeff 1 macro 30e9 0.2 3.5e6", "got 5 coefficients"),
+    ("bond_coeff 1 macro 30e9 0.2 3.5e6 10e6 20 30 4 softening", "softening needs linear or bilinear psi rho"),
+    ("bond_coeff 1 macro 30e9 0.2 3.5e6 10e6 20 30 4 softening cubic", "softening must be linear or bilinear, got cubic"),
+    ("bond_coeff 1 macro 30e9 0.2 3.5e6 10e6 20 30 4 softening bilinear 0.2", "softening bilinear needs psi rho"),
+    ("bond_coeff 1 macro 30e9 0.2 3.5e6 10e6 20 30 4 softening bilinear 0.2 1", "softening bilinear rho must be > 1, got 1"),
+    # psi 0.6 at rho 2: the tail would fall more steeply than the first branch
+    ("bond_coeff 1 macro 30e9 0.2 3.5e6 10e6 20 30 4 softening bilinear 0.6 2", "softening bilinear psi 0.6 not in (0, 0.5] = (0, (rho - 1)/rho]"),
 ]
 
 

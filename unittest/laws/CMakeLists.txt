@@ -4,6 +4,7 @@ include(GoogleTest)
 
 add_executable(test_laws
   test_concrete_tension.cpp
+  test_concrete_bilinear.cpp
   test_concrete_rate.cpp
   test_concrete_unload_reload.cpp
   test_concrete_shear.cpp

@@ -173,6 +173,18 @@ def test_report_header_lists_every_calibration_seed():
     assert calibration_specimens(a, [{"n": 1776}]) == "seed 1 (1776 DEs)"
 
 
+def test_softening_keyword_reaches_the_bond_coeff(tmp_path):
+    """--softening goes into the links' coefficients as the bond_coeff keyword; linear adds none."""
+    from demconcrete import virtual_tests as vt
+    from demconcrete.calibrate import softening_keyword
+    assert softening_keyword(["linear"]) == ""
+    kw = softening_keyword(["bilinear", "0.2", "5"])
+    assert kw == "softening bilinear 0.2 5"
+    vt.write_params(tmp_path / "p.in", E=33e9, nu=0.2, T=1e6, C0=9e6, phi_i=20, phi_c=30, zeta=10,
+                    extra=kw)
+    assert '20 30 10 softening bilinear 0.2 5"' in (tmp_path / "p.in").read_text()
+
+
 @pytest.mark.parametrize("args,msg", [
     (["--fck", "-30"], "--fck -30: the characteristic strength is in MPa, between 5 and 150"),
     (["--fck", "30e6"], "--fck 3e+07: the characteristic strength is in MPa"),
@@ -180,6 +192,9 @@ def test_report_header_lists_every_calibration_seed():
     (["--targets", "30e9", "0.2", "38e6", "40e6", "100", "2400"], "SIGMA_T 4e+07 must be below SIGMA_C"),
     (["--fck", "30", "--gamma", "0.9"], "--gamma must be >= 1, got 0.9"),
     (["--fck", "30", "--data", "/nonexistent.data"], "--data /nonexistent.data: no such file"),
+    (["--fck", "30", "--softening", "bilinear", "0.2"], "--softening bilinear 0.2: expected linear or bilinear PSI RHO"),
+    (["--fck", "30", "--softening", "cubic"], "--softening cubic: expected linear or bilinear PSI RHO"),
+    (["--fck", "30", "--softening", "bilinear", "0.6", "2"], "need RHO > 1 and 0 < PSI <= (RHO - 1)/RHO"),
 ])
 def test_calibrate_checks_arguments_first(tmp_path, capsys, args, msg):
     """Bad arguments stop the command line at once (argparse error, status 2), before any work."""

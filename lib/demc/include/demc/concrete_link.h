@@ -1,5 +1,5 @@
 // Cohesive concrete link (doc/model.rst): linear elastic compression, tension with
-// linear softening and damage-secant unloading, incremental objective shear with a modified
+// linear or bilinear softening and damage-secant unloading, incremental objective shear with a modified
 // Mohr-Coulomb strength, tension and shear breakage, a compression-only frictional remnant after
 // breakage, and an optional moment transfer law. Written once for the CPU styles and the CUDA
 // kernels; sign convention: compression positive, forces are those exerted on j by i.
@@ -22,7 +22,12 @@ struct ConcreteParams {
   double C0;          // local cohesion [Pa]
   double tan_phi_i;   // internal friction of intact links
   double tan_phi_c;   // friction of remnants
-  double zeta;        // softening factor: rupture opening = (1 + zeta) x elastic limit opening
+  double zeta;        // softening factor: fracture work = (1 + zeta) x elastic energy at the limit
+  // softening shape (doc/model.rst): linear (soft_rho <= 1, zero included; rupture opening (1 + zeta)
+  // x the elastic limit opening) or bilinear: the force falls from Ft to soft_psi Ft over the
+  // first u1 of opening past the elastic limit, then to zero at soft_rho u1
+  double soft_psi;
+  double soft_rho;
   int remnant;        // RemnantMode
   double remnant_open;// REMNANT_ALL: remnant removed once D > remnant_open * D0
   int coupling;       // 1: cohesion decreases with tensile damage, C = C0 (1 - d)
@@ -122,27 +127,59 @@ DEMC_HD void update_link_rate(const ConcreteParams &p, LinkState &s, double vn, 
   s.dif = d > keep ? d : keep;
 }
 
+// Opening past the elastic limit del_el at the kink of the bilinear softening: its envelope's
+// softening area 0.5 Ft u1 (1 + psi rho) equals the linear one's 0.5 Ft del_el zeta, so zeta
+// sets the link's fracture work for either shape
+DEMC_HD double softening_kink(double del_el, double zeta, double psi, double rho)
+{
+  return zeta * del_el / (1.0 + psi * rho);
+}
+
+// Opening at which the link breaks in tension: (1 + zeta) del_el (linear), del_el + rho u1
+DEMC_HD double rupture_opening(double del_el, double zeta, double psi = 0.0, double rho = 1.0)
+{
+  if (!(rho > 1.0)) return del_el * (1.0 + zeta);
+  return del_el + rho * softening_kink(del_el, zeta, psi, rho);
+}
+
 // Tensile force magnitude on the softening envelope at opening delta (>= 0).
-DEMC_HD double tension_envelope(double Kn, double Ft, double zeta, double delta)
+DEMC_HD double tension_envelope(double Kn, double Ft, double zeta, double delta, double psi = 0.0,
+                                double rho = 1.0)
 {
   double del_el = Ft / Kn;
   if (delta <= del_el) return Kn * delta;
   if (zeta <= 0.0) return 0.0;
-  double f = Ft - (Kn / zeta) * (delta - del_el);
+  if (!(rho > 1.0)) {
+    double f = Ft - (Kn / zeta) * (delta - del_el);
+    return f > 0.0 ? f : 0.0;
+  }
+  const double u1 = softening_kink(del_el, zeta, psi, rho), u = delta - del_el;
+  if (u <= u1) return Ft * (1.0 - (1.0 - psi) * u / u1);
+  const double f = psi * Ft * (rho * u1 - u) / ((rho - 1.0) * u1);
   return f > 0.0 ? f : 0.0;
 }
 
 // Energy dissipated by the normal law once the opening history reached dm (exact for the
-// linear-softening envelope with secant unloading): area under the envelope up to dm minus the
+// softening envelope with secant unloading): area under the envelope up to dm minus the
 // energy the secant spring still stores at dm.
-DEMC_HD double softening_dissipation(double Kn, double Ft, double zeta, double dm)
+DEMC_HD double softening_dissipation(double Kn, double Ft, double zeta, double dm,
+                                     double psi = 0.0, double rho = 1.0)
 {
   double del_el = Ft / Kn;
   if (dm <= del_el) return 0.0;
-  double fe = tension_envelope(Kn, Ft, zeta, dm);
-  double del_r = del_el * (1.0 + zeta);
-  if (dm >= del_r) return 0.5 * Ft * del_r;
-  return 0.5 * Ft * del_el + 0.5 * (dm - del_el) * (Ft + fe) - 0.5 * fe * dm;
+  double fe = tension_envelope(Kn, Ft, zeta, dm, psi, rho);
+  if (!(rho > 1.0)) {
+    double del_r = del_el * (1.0 + zeta);
+    if (dm >= del_r) return 0.5 * Ft * del_r;
+    return 0.5 * Ft * del_el + 0.5 * (dm - del_el) * (Ft + fe) - 0.5 * fe * dm;
+  }
+  if (dm >= rupture_opening(del_el, zeta, psi, rho)) return 0.5 * Ft * del_el * (1.0 + zeta);
+  const double u1 = softening_kink(del_el, zeta, psi, rho), u = dm - del_el;
+  // area under the envelope: the elastic triangle, then trapezoids on each branch
+  const double area = u <= u1 ? 0.5 * Ft * del_el + 0.5 * u * (Ft + fe)
+                              : 0.5 * Ft * del_el + 0.5 * u1 * Ft * (1.0 + psi) +
+                                    0.5 * (u - u1) * (psi * Ft + fe);
+  return area - 0.5 * fe * dm;
 }
 
 // Fracture energy of one link: 0.5 T^2/E_mu (1 + zeta) S D0.
@@ -213,9 +250,11 @@ DEMC_HD LinkResult concrete_link_step(const ConcreteParams &p, PairKin k, LinkSt
     const double Ft = p.T * s.dif * s.S;
     const double zeta = p.rate ? dynamic_zeta(p, s.dif) : p.zeta;
     const double del_el = Ft / Kn;
-    const double del_r = del_el * (1.0 + zeta);
+    const double psi = p.soft_psi, rho = p.soft_rho;
+    const double del_r = rupture_opening(del_el, zeta, psi, rho);
     // the softening bookkeeping only matters once the elastic limit has been passed
-    const double w_before = s.dmax > del_el ? softening_dissipation(Kn, Ft, zeta, s.dmax) : 0.0;
+    const double w_before =
+        s.dmax > del_el ? softening_dissipation(Kn, Ft, zeta, s.dmax, psi, rho) : 0.0;
     double dm = s.dmax;
     if (delta > dm) dm = delta;
 
@@ -223,7 +262,8 @@ DEMC_HD LinkResult concrete_link_step(const ConcreteParams &p, PairKin k, LinkSt
       // tensile rupture: everything not yet dissipated of the link's fracture energy goes now,
       // together with the shear (and moment) energy it still held
       r.event = EV_BREAK_TENSION;
-      r.w_frac = 0.5 * Ft * del_r - w_before + spring_energy(s.Fs, Ks);
+      const double w_link = !(rho > 1.0) ? 0.5 * Ft * del_r : 0.5 * Ft * del_el * (1.0 + zeta);
+      r.w_frac = w_link - w_before + spring_energy(s.Fs, Ks);
       if (p.rotation == ROT_MTL) {
         double kr = p.beta_r * Ks * k.Ri * k.Rj, ktw = p.beta_tw * Ks * k.Ri * k.Rj;
         r.w_frac += spring_energy(s.Mr, kr) + (ktw > 0.0 ? 0.5 * s.Mt * s.Mt / ktw : 0.0);
@@ -245,7 +285,7 @@ DEMC_HD LinkResult concrete_link_step(const ConcreteParams &p, PairKin k, LinkSt
 
     // normal force: full stiffness in compression (unilateral crack closure), secant in tension
     double Ksec = Kn;
-    if (dm > del_el) Ksec = tension_envelope(Kn, Ft, zeta, dm) / dm;
+    if (dm > del_el) Ksec = tension_envelope(Kn, Ft, zeta, dm, psi, rho) / dm;
     if (delta <= 0.0) {
       Fn = -Kn * delta;
       e_norm = 0.5 * Kn * delta * delta;
@@ -253,7 +293,7 @@ DEMC_HD LinkResult concrete_link_step(const ConcreteParams &p, PairKin k, LinkSt
       Fn = -Ksec * delta;
       e_norm = 0.5 * Ksec * delta * delta;
     }
-    r.w_frac = dm > del_el ? softening_dissipation(Kn, Ft, zeta, dm) - w_before : 0.0;
+    r.w_frac = dm > del_el ? softening_dissipation(Kn, Ft, zeta, dm, psi, rho) - w_before : 0.0;
     s.dmax = dm;
     const double damage = 1.0 - Ksec / Kn;
     r.damage = damage;
