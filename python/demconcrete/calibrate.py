@@ -24,11 +24,21 @@ from .io import read_data_atoms
 from .specimen import generate
 
 
-def _prism(workdir, seed, a, program=None):
-    path = os.path.join(workdir, f"prism_{seed}.data")
-    rep = generate(path, "box", a.size, rmin=a.rmin, rmax=a.rmax, seed=seed, gamma=a.gamma,
+def _prism(workdir, seed, a, program=None, long=False):
+    """The calibration prism of a seed; long: the same section and seed, twice the length (the
+    second tension test of --gf-measure crack)."""
+    size = (a.size[0], a.size[1], 2 * a.size[2]) if long else a.size
+    path = os.path.join(workdir, f"prism_{seed}{'_long' if long else ''}.data")
+    rep = generate(path, "box", size, rmin=a.rmin, rmax=a.rmax, seed=seed, gamma=a.gamma,
                    bulk_density=a.density, program=program)
     return path, rep
+
+
+def _long_prisms(workdir, seeds, a, program=None):
+    """The long prisms of the seeds for --gf-measure crack, else None."""
+    if a.gf_measure != "crack":
+        return None
+    return [_prism(workdir, s, a, program, long=True)[0] for s in seeds]
 
 
 def _disc(workdir, seed, a, program=None):
@@ -44,8 +54,8 @@ def data_density(path, volume):
     return float(np.sum(a["density"] * 4.0 / 3.0 * np.pi * a["radius"] ** 3)) / volume
 
 
-def check_packing(data, params, workdir, tag, targets, log):
-    m, t, c = idf._measure(data, params, workdir, tag, log)
+def check_packing(data, params, workdir, tag, targets, log, long=None):
+    m, t, c = idf._measure(data, params, workdir, tag, log, long=long)
     err = idf.errors(m, targets)
     return {"data": data, "measured": m, "errors": err,
             "failure_tension": t.get("failure"), "failure_compression": c.get("failure"),
@@ -77,6 +87,14 @@ def _unit(k, v):
     if k == "density":
         return f"{v:.0f} kg/m³"
     return f"{v:.3f}"
+
+
+def gf_measure_text(a):
+    """What G_f was identified on, for the parameter file's header and the report."""
+    if a.gf_measure == "crack":
+        return (f"the crack's fracture energy, the tension tests' link work per section on the "
+                f"{a.size[2]:g} m prism and its {2 * a.size[2]:g} m twin extrapolated to zero length")
+    return f"the link work per section of the {a.size[2]:g} m prism's tension test"
 
 
 def softening_keyword(words):
@@ -118,6 +136,8 @@ def check_arguments(ap, a):
         ap.error(f"--max-iter must be >= 1, got {a.max_iter}")
     if a.data and not os.path.isfile(a.data):
         ap.error(f"--data {a.data}: no such file")
+    if a.data and a.gf_measure == "crack":
+        ap.error("--data: give --gf-measure prism (a single data file has no longer twin)")
     w = a.softening
     if w != ["linear"]:
         try:
@@ -159,6 +179,10 @@ def main(argv=None):
     ap.add_argument("--report-name", default="report.md", help="file name of the report (figures get its stem as prefix)")
     ap.add_argument("--check-seeds", type=int, nargs="*", default=[2])
     ap.add_argument("--program", help="dem_specimen binary")
+    ap.add_argument("--gf-measure", choices=("crack", "prism"), default="crack",
+                    help="what G_f is identified on: crack (default), the link work per section of "
+                    "the tension test extrapolated to zero length from the prism and one twice as "
+                    "long; prism, the link work of the prism alone (grows with its length)")
     ap.add_argument("--softening", nargs="+", default=["linear"], metavar="SHAPE",
                     help="the links' tensile softening: linear (default) or bilinear PSI RHO "
                     "(fib MC2010's crack law: bilinear 0.2 5); zeta is identified for it")
@@ -189,9 +213,10 @@ def main(argv=None):
             log(f"prism seed {sd}: {rep['n']} DEs, solid fraction {rep['solid_fraction']:.3f}, "
                 f"links per DE (bulk) {rep['links']['mean_links_bulk']:.2f}")
         rep = reps[0]
+    long = None if a.data else _long_prisms(a.workdir, a.seed, a, a.program)
     res = idf.identify(data, targets, a.workdir, phi_i=a.phi_i, phi_c=a.phi_c, gamma=a.gamma,
                        hentz=a.hentz, max_iter=a.max_iter, log=log,
-                       softening=softening_keyword(a.softening))
+                       softening=softening_keyword(a.softening), long=long)
     p = res["params"]
     ach = res["achieved"]
     rows = " ".join(f"{k} {_unit(k, ach[k])} ({_fmt_err(k, res['errors'][k])})"
@@ -204,6 +229,7 @@ def main(argv=None):
               f"targets: E {targets['E']:.4g} Pa, nu {targets['nu']:g}, sigma_c "
               f"{targets['sigma_c']:.4g} Pa, sigma_t {targets['sigma_t']:.4g} Pa, G_f "
               f"{targets['Gf']:.4g} J/m2\nachieved: {rows}\n"
+              f"G_f: {gf_measure_text(a)}.\n"
               f"Valid for this DE size and gamma only (zeta and T depend on them).")
     vt.write_params(a.out, **p, header=header, fcm=targets["sigma_c"])
     log(f"wrote {a.out} (converged: {res['converged']})")
@@ -243,7 +269,8 @@ def write_report(a, targets, name, data, reps, res, log):
     for s in a.check_seeds:
         d, r = _prism(wd, s, a, a.program)
         log(f"check seed {s}: {r['n']} DEs")
-        ck = check_packing(d, params, wd, f"seed{s}", targets, log)
+        lg = _long_prisms(wd, [s], a, a.program)
+        ck = check_packing(d, params, wd, f"seed{s}", targets, log, long=lg[0] if lg else None)
         ck["seed"] = s
         ck["n"] = r["n"]
         ck["modes"] = failure_checks(ck["failure_tension"], ck["failure_compression"])
@@ -380,16 +407,23 @@ def _write_markdown(a, name, out, res, t_cal, c_cal, checks, qs, braz, path, pre
                             for c in checks) + " |")
     L.append(f"| G_f from the curve (upper bound, see below) | | {_unit('Gf', out['achieved']['Gf_curve'])} | " +
              " | ".join(_unit('Gf', c['measured']['Gf_curve']) for c in checks) + " |")
-    L.append(f"| G_f of the crack (the links broken in tension) | | {_unit('Gf', out['achieved']['Gf_crack'])} | " +
+    L.append(f"| G_f of the links broken in tension | | {_unit('Gf', out['achieved']['Gf_crack'])} | " +
              " | ".join(_unit('Gf', c['measured']['Gf_crack']) for c in checks) + " |")
+    if a.gf_measure == "crack":
+        L.append(f"| link work per section, {a.size[2]:g} m prism | | {_unit('Gf', out['achieved']['Gf_prism'])} | " +
+                 " | ".join(_unit('Gf', c['measured']['Gf_prism']) for c in checks) + " |")
+        L.append(f"| link work per section, {2 * a.size[2]:g} m prism | | {_unit('Gf', out['achieved']['Gf_long'])} | " +
+                 " | ".join(_unit('Gf', c['measured']['Gf_long']) for c in checks) + " |")
+        L.append(f"| volume term of the link work | | {out['achieved']['Gf_volume']:.0f} J/m³ | " +
+                 " | ".join(f"{c['measured']['Gf_volume']:.0f} J/m³" for c in checks) + " |")
     L.append(f"| sigma_c / sigma_t | {tg['sigma_c'] / tg['sigma_t']:.2f} | {out['ratio_c_t']:.2f} | " +
              " | ".join(f"{c['measured']['sigma_c'] / c['measured']['sigma_t']:.2f}" for c in checks) + " |")
     L.append(f"| density | {tg['density']:.0f} kg/m³ | {out['density']:.0f} kg/m³ | | ")
     L += ["", "E and nu are measured in compression between 10 and 40 % of the peak, from a "
           "linear regression of the DE displacements of the gauge region (middle half of the "
-          "height, 1.5 Rmax inside the faces). G_f is the fracture work dissipated by the links "
-          "(softening and rupture) per cross-section in direct tension, the crack's G_f the part of "
-          "it the links broken in tension took (demconcrete.fracture.broken_link_energy); the area under the "
+          "height, 1.5 Rmax inside the faces). G_f is " + gf_measure_text(a) + " (the link work: "
+          "the fracture work dissipated by the links, softening and rupture, per cross-section in "
+          "direct tension); the links broken in tension took the part given in its own row (demconcrete.fracture.broken_link_energy); the area under the "
           "platen stress versus crack-opening curve is larger because the unstable part of the "
           "post-peak (the specimen's elastic energy released faster than the crack can absorb it "
           "under platen control) is dissipated by the local damping (doc/developer.md).", ""]

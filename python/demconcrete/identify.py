@@ -87,12 +87,38 @@ def elastic_fit(data, workdir, rs_values=(0.05, 0.2, 0.4, 0.7, 1.0), E_mu=30e9, 
     return (a, b, c), runs
 
 
-def _measure(data, params, workdir, tag, log, rates=None):
+def crack_energy(G1, L1, G2, L2):
+    """The fracture energy of the crack, (L2 G1 - L1 G2) / (L2 - L1), and the volume term
+    (G2 - G1) / (L2 - L1) [J/m3]: the link work per section of direct tension tests on prisms of
+    lengths L1 and L2 (same section, DE size and packing rule) split as G(L) = G_crack + g_v L.
+    The link work of one prism is not a material property: the links that soften before the
+    peak do so all along the prism, so it grows with the length (doc/calibration.rst)."""
+    g_v = (G2 - G1) / (L2 - L1)
+    return G1 - g_v * L1, g_v
+
+
+def _prism_length(data):
+    """The length (z extent of the box) of a generator data file's prism."""
+    with open(data) as f:
+        for line in f:
+            if line.rstrip().endswith("zlo zhi"):
+                lo, hi = (float(v) for v in line.split()[:2])
+                return hi - lo
+    raise ValueError(f"{data}: no zlo zhi line")
+
+
+def _measure(data, params, workdir, tag, log, rates=None, long=None):
     """Tension and compression on one packing, or on each of a list of packings (the measured
-    values are then the means, the runs those of the first packing)."""
+    values are then the means, the runs those of the first packing). long: a longer prism of
+    the same section and packing (or a list, one per packing); with it, Gf is the crack's
+    fracture energy (crack_energy of the two tension tests) instead of the link work per
+    section of the prism, Gf_prism."""
     if isinstance(data, (list, tuple)):
-        ms = [_measure(d, params, workdir, f"{tag}_{k}", log, rates) for k, d in enumerate(data)]
-        m = {k: float(np.mean([x[0][k] for x in ms])) for k in ms[0][0]}
+        longs = long if long is not None else [None] * len(data)
+        ms = [_measure(d, params, workdir, f"{tag}_{k}", log, rates, lg)
+              for k, (d, lg) in enumerate(zip(data, longs))]
+        m = {k: float(np.mean([x[0][k] for x in ms])) for k in ms[0][0] if k != "gf_measure"}
+        m["gf_measure"] = ms[0][0]["gf_measure"]
         m["per_packing"] = [x[0] for x in ms]
         return m, ms[0][1], ms[0][2]
     rates = rates or {}
@@ -102,11 +128,20 @@ def _measure(data, params, workdir, tag, log, rates=None):
                     rate=rates.get("compression"))
     ca = vt.analyse(c, lo=0.1, hi=0.4)    # E, nu: secant range 10-40 % of fc (EN 12390-13 like)
     m = {"E": ca["E"], "nu": ca["nu"], "sigma_c": c["peak"], "sigma_t": t["peak"],
-         "Gf": t["Gf_links"], "Gf_curve": t["Gf"], "E_tension": t["E"]}
+         "Gf": t["Gf_links"], "Gf_prism": t["Gf_links"], "Gf_curve": t["Gf"],
+         "E_tension": t["E"], "gf_measure": "prism"}
     # the part of the link work that the crack's links took (those broken in tension), per
     # section: Gf also counts the links that softened and did not break, all over the prism
     coeff = re.search(r'concrete_coeff string "([^"]+)"', open(params).read()).group(1)
     m["Gf_crack"] = broken_link_energy(data, os.path.join(workdir, f"tension_{tag}.breaks"), coeff)[1] / t["area"]
+    if long is not None:
+        tl = vt.run_test("tension", long, params, os.path.join(workdir, f"tension_long_{tag}"),
+                         rate=rates.get("tension"))
+        m["Gf_long"] = tl["Gf_links"]
+        m["Gf"], m["Gf_volume"] = crack_energy(t["Gf_links"], _prism_length(data), tl["Gf_links"],
+                                               _prism_length(long))
+        m["sigma_t_long"] = tl["peak"]
+        m["gf_measure"] = "crack"
     return m, t, c
 
 
@@ -176,10 +211,12 @@ STEP_LIMITS = np.array([0.2, 0.08, 0.7, 0.8, 0.6])
 
 
 def identify(data, targets, workdir, phi_i=20.0, phi_c=30.0, gamma=1.35, start=None,
-             hentz=None, max_iter=12, log=print, softening=""):
+             hentz=None, max_iter=12, log=print, softening="", long=None):
     """Identify (E, nu input with fitted a, b, c; T, C0, zeta) for the targets on a packing.
     softening: the bond_coeff softening keyword of the links ("" or "softening linear": linear;
     "softening bilinear psi rho"), kept fixed; zeta sets the fracture work for either shape.
+    long: longer prisms, one per packing of data: G_f is then identified as the crack's
+    fracture energy (crack_energy), not as the link work of the prism (_measure).
 
     Returns a dict: hentz constants, elastic runs, the iteration history, the final parameters
     (keyword arguments of virtual_tests.write_params), achieved values and errors."""
@@ -227,7 +264,7 @@ def identify(data, targets, workdir, phi_i=20.0, phi_c=30.0, gamma=1.35, start=N
     for it in range(max_iter):
         pf = os.path.join(workdir, f"params_{it}.in")
         vt.write_params(pf, **p)
-        m, t, c = _measure(data, pf, workdir, it, log)
+        m, t, c = _measure(data, pf, workdir, it, log, long=long)
         err = errors(m, targets)
         score = max(abs(err[k]) / TOLERANCES[k] for k in TOLERANCES)
         history.append({"iteration": it, "params": dict(p), "measured": m, "errors": err})

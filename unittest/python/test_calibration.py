@@ -173,6 +173,18 @@ def test_report_header_lists_every_calibration_seed():
     assert calibration_specimens(a, [{"n": 1776}]) == "seed 1 (1776 DEs)"
 
 
+def test_crack_energy_splits_link_work_into_crack_and_volume(tmp_path):
+    """G(L) = G_crack + g_v L: two prism lengths give both parts; the data file's z extent is
+    the length the calibration uses."""
+    G0, gv = idf.crack_energy(138.8, 0.4, 213.2, 0.8)
+    assert G0 == pytest.approx(64.4, abs=1e-9) and gv == pytest.approx(186.0, abs=1e-9)
+    G0, gv = idf.crack_energy(100.0 + 50.0 * 0.3, 0.3, 100.0 + 50.0 * 1.1, 1.1)
+    assert G0 == pytest.approx(100.0, rel=1e-12) and gv == pytest.approx(50.0, rel=1e-12)
+    f = tmp_path / "p.data"
+    f.write_text("x\n\n 5 atoms\n0 0.2 xlo xhi\n0 0.2 ylo yhi\n-0.1 0.7 zlo zhi\n")
+    assert idf._prism_length(str(f)) == pytest.approx(0.8)
+
+
 def test_softening_keyword_reaches_the_bond_coeff(tmp_path):
     """--softening goes into the links' coefficients as the bond_coeff keyword; linear adds none."""
     from demconcrete import virtual_tests as vt
@@ -193,6 +205,7 @@ def test_softening_keyword_reaches_the_bond_coeff(tmp_path):
     (["--fck", "30", "--gamma", "0.9"], "--gamma must be >= 1, got 0.9"),
     (["--fck", "30", "--data", "/nonexistent.data"], "--data /nonexistent.data: no such file"),
     (["--fck", "30", "--softening", "bilinear", "0.2"], "--softening bilinear 0.2: expected linear or bilinear PSI RHO"),
+    (["--fck", "30", "--data", __file__], "--data: give --gf-measure prism"),
     (["--fck", "30", "--softening", "cubic"], "--softening cubic: expected linear or bilinear PSI RHO"),
     (["--fck", "30", "--softening", "bilinear", "0.6", "2"], "need RHO > 1 and 0 < PSI <= (RHO - 1)/RHO"),
 ])
