@@ -137,7 +137,8 @@ def check_arguments(ap, a):
     if a.data and not os.path.isfile(a.data):
         ap.error(f"--data {a.data}: no such file")
     if a.data and a.gf_measure == "crack":
-        ap.error("--data: give --gf-measure prism (a single data file has no longer twin)")
+        ap.error("--data: give --gf-measure prism (--gf-measure crack needs the prism's twin twice "
+                 "as long, which a single data file does not have)")
     w = a.softening
     if w != ["linear"]:
         try:
@@ -179,10 +180,10 @@ def main(argv=None):
     ap.add_argument("--report-name", default="report.md", help="file name of the report (figures get its stem as prefix)")
     ap.add_argument("--check-seeds", type=int, nargs="*", default=[2])
     ap.add_argument("--program", help="dem_specimen binary")
-    ap.add_argument("--gf-measure", choices=("crack", "prism"), default="crack",
-                    help="what G_f is identified on: crack (default), the link work per section of "
-                    "the tension test extrapolated to zero length from the prism and one twice as "
-                    "long; prism, the link work of the prism alone (grows with its length)")
+    ap.add_argument("--gf-measure", choices=("prism", "crack"), default="prism",
+                    help="what G_f is identified on: prism (default), the link work per section of "
+                    "the prism's tension test; crack, that work extrapolated to zero length from "
+                    "the prism and one twice as long (doc/calibration.rst)")
     ap.add_argument("--softening", nargs="+", default=["linear"], metavar="SHAPE",
                     help="the links' tensile softening: linear (default) or bilinear PSI RHO "
                     "(fib MC2010's crack law: bilinear 0.2 5); zeta is identified for it")

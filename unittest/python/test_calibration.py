@@ -205,7 +205,7 @@ def test_softening_keyword_reaches_the_bond_coeff(tmp_path):
     (["--fck", "30", "--gamma", "0.9"], "--gamma must be >= 1, got 0.9"),
     (["--fck", "30", "--data", "/nonexistent.data"], "--data /nonexistent.data: no such file"),
     (["--fck", "30", "--softening", "bilinear", "0.2"], "--softening bilinear 0.2: expected linear or bilinear PSI RHO"),
-    (["--fck", "30", "--data", __file__], "--data: give --gf-measure prism"),
+    (["--fck", "30", "--data", __file__, "--gf-measure", "crack"], "--data: give --gf-measure prism"),
     (["--fck", "30", "--softening", "cubic"], "--softening cubic: expected linear or bilinear PSI RHO"),
     (["--fck", "30", "--softening", "bilinear", "0.6", "2"], "need RHO > 1 and 0 < PSI <= (RHO - 1)/RHO"),
 ])
