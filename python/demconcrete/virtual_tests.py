@@ -18,6 +18,7 @@ Serial only (one MPI rank, in this process): the field regression reads all DEs 
 import json
 import math
 import os
+import warnings
 
 import numpy as np
 
@@ -122,7 +123,10 @@ def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped",
     d = DEFAULTS[kind]
     rate = d["rate"] if rate is None else rate
     stop = d["stop"] if stop is None else stop
-    max_steps = d["max_steps"] if max_steps is None else max_steps
+    if max_steps is None:
+        # the default limit is made for the default rate: a slower test needs more steps to
+        # the same strain (a test cut at its limit before it failed would look complete)
+        max_steps = int(math.ceil(d["max_steps"] * d["rate"] / rate / chunk)) * chunk
     if chunk % 100:
         raise ValueError("chunk must be a multiple of 100 (the break records are gathered every 100 steps)")
     out = os.path.abspath(out)
@@ -157,7 +161,7 @@ def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped",
         h = hi[axis] - lo[axis]
         gauge = inside & (np.abs(x0[:, axis] - 0.5 * (lo[axis] + hi[axis])) < 0.25 * h)
         rows = []
-        peak, steps, first = 0.0, 0, True
+        peak, steps, first, complete = 0.0, 0, True, False
         gap0 = lmp.extract_variable("gap0")
         area = lmp.extract_variable("area")
         while steps < max_steps:
@@ -177,6 +181,7 @@ def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped",
             if not math.isfinite(s):
                 raise RuntimeError(f"{kind}: stress is not finite at step {steps}")
             if peak > 0 and s < stop * peak and len(rows) > 3:
+                complete = True
                 break
         ids = lmp.numpy.extract_atom("id")
         xfinal = lmp.numpy.extract_atom("x")[np.argsort(ids)].copy()
@@ -192,7 +197,11 @@ def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped",
            "rate": rate, "damping": damping, "lateral": lateral, "steps": steps,
            "gap0": gap0, "area": area, "n_des": int(len(x0)), "n_gauge": int(gauge.sum()),
            "curve": {c: arr[:, i].tolist() for i, c in enumerate(cols)},
-           "stopped_at": float(arr[-1, 2] / peak) if peak > 0 else None}
+           "stopped_at": float(arr[-1, 2] / peak) if peak > 0 else None, "complete": complete}
+    if not complete:
+        warnings.warn(f"{kind} test {out}: stopped at its limit of {max_steps} steps with the stress "
+                      f"at {res['stopped_at']} of its peak, above the stop fraction {stop}: the peak and "
+                      f"G_f may be those of an unfinished test; pass a larger max_steps")
     res.update(analyse(res))
     brk = out + ".breaks"
     if os.path.exists(brk):

@@ -54,3 +54,20 @@ def test_compression_peak_independent_of_rate(workdir):
     r2 = vt.run_test("compression", p, PARAMS, str(workdir / "c_rate2"), rate=0.5 * r1["rate"])
     assert r2["peak"] == pytest.approx(r1["peak"], rel=0.03)
     assert r2["E"] == pytest.approx(r1["E"], rel=0.03)
+
+
+def test_brazilian_is_quasi_static_and_slow_tests_run_to_failure(workdir):
+    """Halving the Brazilian test's rate changes sigma_sp by less than 5 % (the slab set gave
+    5.12, 5.28 and 5.04 MPa at 0.05, 0.025 and 0.0125/s); the slower test needs about twice the
+    steps, which the default step limit (made for the default rate) now grants, so it ends by
+    its stop criterion, not at the limit as an unfinished test."""
+    d = str(workdir / "disc_1.data")
+    r1 = vt.run_test("brazilian", d, PARAMS, str(workdir / "b_rate1"))
+    r2 = vt.run_test("brazilian", d, PARAMS, str(workdir / "b_rate2"), rate=0.5 * r1["rate"])
+    assert r1["complete"] and r2["complete"]
+    assert r2["steps"] > 1.5 * r1["steps"]
+    assert r2["peak"] == pytest.approx(r1["peak"], rel=0.05)
+    # a test cut at a step limit before its failure says so
+    with pytest.warns(UserWarning, match="stopped at its limit of 1000 steps"):
+        r3 = vt.run_test("brazilian", d, PARAMS, str(workdir / "b_cut"), max_steps=1000)
+    assert not r3["complete"]
