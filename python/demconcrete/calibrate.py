@@ -183,7 +183,8 @@ def main(argv=None):
     ap.add_argument("--gf-measure", choices=("prism", "crack"), default="prism",
                     help="what G_f is identified on: prism (default), the link work per section of "
                     "the prism's tension test; crack, that work extrapolated to zero length from "
-                    "the prism and one twice as long (doc/calibration.rst)")
+                    "the prism and one twice as long, an estimate (linear in the length over "
+                    "0.4-0.8 m only for the slab set; doc/calibration.rst)")
     ap.add_argument("--softening", nargs="+", default=["linear"], metavar="SHAPE",
                     help="the links' tensile softening: linear (default) or bilinear PSI RHO "
                     "(fib MC2010's crack law: bilinear 0.2 5); zeta is identified for it")

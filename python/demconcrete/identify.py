@@ -92,7 +92,9 @@ def crack_energy(G1, L1, G2, L2):
     (G2 - G1) / (L2 - L1) [J/m3]: the link work per section of direct tension tests on prisms of
     lengths L1 and L2 (same section, DE size and packing rule) split as G(L) = G_crack + g_v L.
     The link work of one prism is not a material property: the links that soften before the
-    peak do so all along the prism, so it grows with the length (doc/calibration.rst)."""
+    peak do so all along the prism, so it grows with the length, linearly over 0.4-0.8 m for
+    the slab set but not beyond (doc/calibration.rst): the split is an estimate for L2 = 2 L1
+    about 0.4 m."""
     g_v = (G2 - G1) / (L2 - L1)
     return G1 - g_v * L1, g_v
 
