@@ -159,6 +159,13 @@ DEMC_HD double tension_envelope(double Kn, double Ft, double zeta, double delta,
   return f > 0.0 ? f : 0.0;
 }
 
+// The link's fracture work, the area under its whole envelope: 0.5 Ft del_el (1 + zeta) for
+// either shape (for the linear one written 0.5 Ft del_r, del_r its rupture opening)
+DEMC_HD double envelope_work(double Ft, double del_el, double del_r, double zeta, double rho)
+{
+  return !(rho > 1.0) ? 0.5 * Ft * del_r : 0.5 * Ft * del_el * (1.0 + zeta);
+}
+
 // Energy dissipated by the normal law once the opening history reached dm (exact for the
 // softening envelope with secant unloading): area under the envelope up to dm minus the
 // energy the secant spring still stores at dm.
@@ -168,14 +175,11 @@ DEMC_HD double softening_dissipation(double Kn, double Ft, double zeta, double d
   double del_el = Ft / Kn;
   if (dm <= del_el) return 0.0;
   double fe = tension_envelope(Kn, Ft, zeta, dm, psi, rho);
-  if (!(rho > 1.0)) {
-    double del_r = del_el * (1.0 + zeta);
-    if (dm >= del_r) return 0.5 * Ft * del_r;
-    return 0.5 * Ft * del_el + 0.5 * (dm - del_el) * (Ft + fe) - 0.5 * fe * dm;
-  }
-  if (dm >= rupture_opening(del_el, zeta, psi, rho)) return 0.5 * Ft * del_el * (1.0 + zeta);
-  const double u1 = softening_kink(del_el, zeta, psi, rho), u = dm - del_el;
-  // area under the envelope: the elastic triangle, then trapezoids on each branch
+  const double del_r = rupture_opening(del_el, zeta, psi, rho);
+  if (dm >= del_r) return envelope_work(Ft, del_el, del_r, zeta, rho);
+  // area under the envelope: the elastic triangle, then a trapezoid on each branch passed
+  const double u = dm - del_el;
+  const double u1 = rho > 1.0 ? softening_kink(del_el, zeta, psi, rho) : u;
   const double area = u <= u1 ? 0.5 * Ft * del_el + 0.5 * u * (Ft + fe)
                               : 0.5 * Ft * del_el + 0.5 * u1 * Ft * (1.0 + psi) +
                                     0.5 * (u - u1) * (psi * Ft + fe);
@@ -262,8 +266,7 @@ DEMC_HD LinkResult concrete_link_step(const ConcreteParams &p, PairKin k, LinkSt
       // tensile rupture: everything not yet dissipated of the link's fracture energy goes now,
       // together with the shear (and moment) energy it still held
       r.event = EV_BREAK_TENSION;
-      const double w_link = !(rho > 1.0) ? 0.5 * Ft * del_r : 0.5 * Ft * del_el * (1.0 + zeta);
-      r.w_frac = w_link - w_before + spring_energy(s.Fs, Ks);
+      r.w_frac = envelope_work(Ft, del_el, del_r, zeta, rho) - w_before + spring_energy(s.Fs, Ks);
       if (p.rotation == ROT_MTL) {
         double kr = p.beta_r * Ks * k.Ri * k.Rj, ktw = p.beta_tw * Ks * k.Ri * k.Rj;
         r.w_frac += spring_energy(s.Mr, kr) + (ktw > 0.0 ? 0.5 * s.Mt * s.Mt / ktw : 0.0);
