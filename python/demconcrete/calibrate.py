@@ -102,6 +102,16 @@ def softening_keyword(words):
     return "" if words == ["linear"] else "softening " + " ".join(words)
 
 
+def rotation_keyword(words):
+    """The bond_coeff keyword of --rotation: "" for free (the law's default)."""
+    return "" if words == ["free"] else "rotation " + " ".join(words)
+
+
+def link_keywords(a):
+    """The links' fixed keywords (softening shape, rotation mode) that the identification keeps."""
+    return " ".join(k for k in (softening_keyword(a.softening), rotation_keyword(a.rotation)) if k)
+
+
 def check_arguments(ap, a):
     """Every argument checked before any work (ap.error exits with status 2 and the message)."""
     if a.fck is not None and not (5.0 <= a.fck <= 150.0):
@@ -149,6 +159,17 @@ def check_arguments(ap, a):
             ap.error(f"--softening {' '.join(w)}: expected linear or bilinear PSI RHO (e.g. bilinear 0.2 5)")
         if not (rho > 1 and 0 < psi <= (rho - 1) / rho):
             ap.error(f"--softening bilinear {psi:g} {rho:g}: need RHO > 1 and 0 < PSI <= (RHO - 1)/RHO")
+    w = a.rotation
+    if w not in (["free"], ["blocked"]):
+        try:
+            coef = [float(v) for v in w[1:]] if w[0] == "mtl" and len(w) == 5 else None
+        except ValueError:
+            coef = None
+        if coef is None:
+            ap.error(f"--rotation {' '.join(w)}: expected free, blocked or mtl BETA_R ETA_R BETA_TW "
+                     "ETA_TW (e.g. mtl 0.5 0.5 0.5 0.5)")
+        if not all(v >= 0 for v in coef):
+            ap.error(f"--rotation {' '.join(w)}: the moment transfer coefficients must be >= 0")
 
 
 def main(argv=None):
@@ -188,6 +209,10 @@ def main(argv=None):
     ap.add_argument("--softening", nargs="+", default=["linear"], metavar="SHAPE",
                     help="the links' tensile softening: linear (default) or bilinear PSI RHO "
                     "(fib MC2010's crack law: bilinear 0.2 5); zeta is identified for it")
+    ap.add_argument("--rotation", nargs="+", default=["free"], metavar="MODE",
+                    help="the links' rotation mode: free (default), blocked or mtl BETA_R ETA_R "
+                    "BETA_TW ETA_TW (the moment transfer law, bond_style dem/concrete); the elastic "
+                    "fit and the identification run with it")
     a = ap.parse_args(argv)
     check_arguments(ap, a)
     if a.fck is not None:
@@ -218,7 +243,7 @@ def main(argv=None):
     long = None if a.data else _long_prisms(a.workdir, a.seed, a, a.program)
     res = idf.identify(data, targets, a.workdir, phi_i=a.phi_i, phi_c=a.phi_c, gamma=a.gamma,
                        hentz=a.hentz, max_iter=a.max_iter, log=log,
-                       softening=softening_keyword(a.softening), long=long)
+                       keywords=link_keywords(a), long=long)
     p = res["params"]
     ach = res["achieved"]
     rows = " ".join(f"{k} {_unit(k, ach[k])} ({_fmt_err(k, res['errors'][k])})"
@@ -232,6 +257,8 @@ def main(argv=None):
               f"{targets['sigma_c']:.4g} Pa, sigma_t {targets['sigma_t']:.4g} Pa, G_f "
               f"{targets['Gf']:.4g} J/m2\nachieved: {rows}\n"
               f"G_f: {gf_measure_text(a)}.\n"
+              f"links: {link_keywords(a) or 'the law defaults (linear softening, free rotation)'}, "
+              f"kept fixed in the identification.\n"
               f"Valid for this DE size and gamma only (zeta and T depend on them).")
     vt.write_params(a.out, **p, header=header, fcm=targets["sigma_c"])
     log(f"wrote {a.out} (converged: {res['converged']})")

@@ -23,7 +23,6 @@ The command-line interface is python -m demconcrete.calibrate (calibrate.py).
 import json
 import math
 import os
-import re
 
 import numpy as np
 
@@ -60,14 +59,15 @@ def fit_hentz(rs, E_over_Emu, nu):
 
 
 def elastic_fit(data, workdir, rs_values=(0.05, 0.2, 0.4, 0.7, 1.0), E_mu=30e9, gamma=1.35,
-                steps=1200, log=print):
-    """Elastic compressions with unbreakable links; returns the fitted (a, b, c) and the runs."""
+                steps=1200, log=print, keywords=""):
+    """Elastic compressions with unbreakable links; returns the fitted (a, b, c) and the runs.
+    keywords: the links' fixed bond_coeff keywords (a rotation mode adds stiffness)."""
     runs = []
     for rs in rs_values:
         p = os.path.join(workdir, f"elastic_rs{rs:g}.in")
         # T and C0 so large that no link softens or breaks at the strains reached
         vt.write_micro_params(p, E_mu, rs, 1e12, 1e12, 0, 30, 0, gamma=gamma,
-                              header="elastic fit run (unbreakable links)")
+                              header="elastic fit run (unbreakable links)", extra=keywords)
         r = vt.run_test("compression", data, p, os.path.join(workdir, f"elastic_rs{rs:g}"),
                         max_steps=steps, stop=0.0)
         # fit over the second half of the loading (the first half holds the start-up transient)
@@ -134,7 +134,7 @@ def _measure(data, params, workdir, tag, log, rates=None, long=None):
          "E_tension": t["E"], "gf_measure": "prism"}
     # the part of the link work that the crack's links took (those broken in tension), per
     # section: Gf also counts the links that softened and did not break, all over the prism
-    coeff = re.search(r'concrete_coeff string "([^"]+)"', open(params).read()).group(1)
+    coeff = vt.read_coeff(params)
     m["Gf_crack"] = broken_link_energy(data, os.path.join(workdir, f"tension_{tag}.breaks"), coeff)[1] / t["area"]
     if long is not None:
         tl = vt.run_test("tension", long, params, os.path.join(workdir, f"tension_long_{tag}"),
@@ -213,10 +213,11 @@ STEP_LIMITS = np.array([0.2, 0.08, 0.7, 0.8, 0.6])
 
 
 def identify(data, targets, workdir, phi_i=20.0, phi_c=30.0, gamma=1.35, start=None,
-             hentz=None, max_iter=12, log=print, softening="", long=None):
+             hentz=None, max_iter=12, log=print, keywords="", long=None):
     """Identify (E, nu input with fitted a, b, c; T, C0, zeta) for the targets on a packing.
-    softening: the bond_coeff softening keyword of the links ("" or "softening linear": linear;
-    "softening bilinear psi rho"), kept fixed; zeta sets the fracture work for either shape.
+    keywords: the links' fixed bond_coeff keywords, e.g. "softening bilinear psi rho" (the shape;
+    zeta sets the fracture work for either) and "rotation mtl br er btw etw" (the elastic fit
+    runs with it too); "" is the law's defaults, linear softening and free rotation.
     long: longer prisms, one per packing of data: G_f is then identified as the crack's
     fracture energy (crack_energy), not as the link work of the prism (_measure).
 
@@ -225,7 +226,7 @@ def identify(data, targets, workdir, phi_i=20.0, phi_c=30.0, gamma=1.35, start=N
     os.makedirs(workdir, exist_ok=True)
     if hentz is None:
         hentz, elastic = elastic_fit(data[0] if isinstance(data, (list, tuple)) else data,
-                                     workdir, gamma=gamma, log=log)
+                                     workdir, gamma=gamma, log=log, keywords=keywords)
     else:
         elastic = []
     a = hentz[0]
@@ -233,7 +234,7 @@ def identify(data, targets, workdir, phi_i=20.0, phi_c=30.0, gamma=1.35, start=N
     # physically guessed Jacobian (see the module docstring and doc/calibration.rst)
     lch_t = targets["E"] * targets["Gf"] / targets["sigma_t"] ** 2
     ratio_t = targets["sigma_c"] / targets["sigma_t"]
-    p = {"phi_i": phi_i, "phi_c": phi_c, "hentz": tuple(hentz), "gamma": gamma, "extra": softening}
+    p = {"phi_i": phi_i, "phi_c": phi_c, "hentz": tuple(hentz), "gamma": gamma, "extra": keywords}
 
     def to_x(q):
         return np.array([math.log(q["E"]), q["nu"], math.log(q["T"]), math.log(1 + q["zeta"]),

@@ -18,6 +18,7 @@ Serial only (one MPI rank, in this process): the field regression reads all DEs 
 import json
 import math
 import os
+import re
 import warnings
 
 import numpy as np
@@ -64,7 +65,8 @@ def write_params(path, E, nu, T, C0, phi_i, phi_c, zeta, hentz=None, gamma=1.35,
     link for bond_style dem/link), sets pair_coeff * * and the bond_coeff of the concrete type.
     With fcm (the mean compressive strength the set was identified for, Pa) it also defines
     concrete_fcm, which the inputs use for the laws that take the concrete's strength (the rate
-    law, the steel-concrete interface). With micro parameters pass hentz=None and E/nu as E_mu/rs through ``micro=True`` in extra."""
+    law, the steel-concrete interface).
+    extra: further bond_coeff keywords of the links (softening shape, rotation mode)."""
     coeff = coeff_string(E, nu, T, C0, phi_i, phi_c, zeta, hentz, extra)
     pair = f"macro {E:.6g} {nu:.6g} {phi_c:.6g}"
     if hentz is not None:
@@ -72,9 +74,9 @@ def write_params(path, E, nu, T, C0, phi_i, phi_c, zeta, hentz=None, gamma=1.35,
     _write_param_file(path, coeff, pair, gamma, header, fcm)
 
 
-def write_micro_params(path, E_mu, rs, T, C0, phi_i, phi_c, zeta, gamma=1.35, header=""):
-    """Same file with micro coefficients (used by the elastic fit)."""
-    coeff = f"micro {E_mu:.6g} {rs:.6g} {T:.6g} {C0:.6g} {phi_i:.6g} {phi_c:.6g} {zeta:.6g}"
+def write_micro_params(path, E_mu, rs, T, C0, phi_i, phi_c, zeta, gamma=1.35, header="", extra=""):
+    """Same file with micro coefficients (used by the elastic fit); extra: further keywords."""
+    coeff = f"micro {E_mu:.6g} {rs:.6g} {T:.6g} {C0:.6g} {phi_i:.6g} {phi_c:.6g} {zeta:.6g} {extra}".strip()
     _write_param_file(path, coeff, f"micro {E_mu:.6g} {rs:.6g} {phi_c:.6g}", gamma, header)
 
 
@@ -95,6 +97,24 @@ def _write_param_file(path, coeff, pair, gamma, header, fcm=None):
         ""]
     with open(path, "w") as f:
         f.write("\n".join(lines))
+
+
+_COEFF = re.compile(r'concrete_coeff string "([^"]+)"')
+
+
+def read_coeff(path):
+    """The concrete link's coefficients of a parameter file (its concrete_coeff string)."""
+    m = _COEFF.search(open(path).read())
+    if m is None:
+        raise ValueError(f"{path}: no concrete_coeff string (not a parameter file of write_params)")
+    return m.group(1)
+
+
+def write_with_coeff(src, dst, coeff):
+    """Copy the parameter file src to dst with its concrete_coeff string replaced by coeff."""
+    read_coeff(src)
+    with open(dst, "w") as f:
+        f.write(_COEFF.sub(lambda m: f'concrete_coeff string "{coeff}"', open(src).read()))
 
 
 def _field_strains(x0, x, axis, gauge):

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from demconcrete import spall
+from demconcrete import virtual_tests as vt
 from demconcrete.io import read_snapshot
 from demconcrete.specimen import generate
 from demtest import BUILD, EXAMPLES, run_lmp
@@ -39,11 +40,10 @@ def _run(tmp_path, bar, params, **var):
 
 
 def test_elastic_pulse_speed_doubling_and_impulse(tmp_path, bar):
-    src = open(SET).read()
-    coeff = re.search(r'concrete_coeff string "([^"]+)"', src).group(1).split()
+    coeff = vt.read_coeff(SET).split()
     coeff[3], coeff[4] = str(1e3 * float(coeff[3])), str(1e3 * float(coeff[4]))   # T, C0
     p = tmp_path / "elastic.in"
-    p.write_text(re.sub(r'concrete_coeff string "[^"]+"', 'concrete_coeff string "%s"' % " ".join(coeff), src))
+    vt.write_with_coeff(SET, p, " ".join(coeff))
     pmax, tau = 2e6, 1e-4
     r = _run(tmp_path, bar, str(p), pmax=pmax, tau=tau, rate="no")
     E = _achieved("E") * 1e9
