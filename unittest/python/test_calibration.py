@@ -1,4 +1,4 @@
-"""Calibration (issue 5): the identification helpers, and the shipped C30/37 parameter set on a
+"""Calibration: the identification helpers, and the shipped C30/37 parameter set on a
 fresh packing (seed 2, not the calibration seed 1) of the same statistics (radii uniform in
 [7, 14] mm, gamma 1.35, 0.2 x 0.2 x 0.4 m prism, 1.8k DEs): E, nu, sigma_c, sigma_t within 5 %
 and G_f within 15 % of the fib MC2010 targets, sigma_c/sigma_t in [8, 14], and the failure modes
@@ -13,6 +13,7 @@ import pytest
 from demconcrete import identify as idf
 from demconcrete import virtual_tests as vt
 from demconcrete.calibrate import failure_checks
+from demconcrete.curves import EPS_CU1, compression_response, ec2_compression, trapezoid
 from demconcrete.specimen import generate
 
 EXAMPLES = os.environ.get("DEMC_EXAMPLES", os.path.join(os.path.dirname(__file__), "..", "..", "examples"))
@@ -197,6 +198,29 @@ def test_softening_keyword_reaches_the_bond_coeff(tmp_path):
     assert '20 30 10 softening bilinear 0.2 5"' in (tmp_path / "p.in").read_text()
 
 
+def test_rotation_keyword_reaches_the_bond_coeff_and_the_elastic_runs(tmp_path):
+    """--rotation joins --softening in the links' fixed keywords; free adds none. The elastic
+    fit's micro coefficients carry the same keywords (the moment springs add stiffness)."""
+    import argparse
+    from demconcrete import virtual_tests as vt
+    from demconcrete.calibrate import link_keywords, rotation_keyword
+    assert rotation_keyword(["free"]) == ""
+    assert rotation_keyword(["mtl", "0.5", "1", "0.5", "1"]) == "rotation mtl 0.5 1 0.5 1"
+    a = argparse.Namespace(softening=["bilinear", "0.2", "5"], rotation=["mtl", "0.5", "1", "0.5", "1"])
+    assert link_keywords(a) == "softening bilinear 0.2 5 rotation mtl 0.5 1 0.5 1"
+    a = argparse.Namespace(softening=["linear"], rotation=["free"])
+    assert link_keywords(a) == ""
+    vt.write_micro_params(tmp_path / "e.in", 30e9, 0.2, 1e12, 1e12, 0, 30, 0,
+                          extra="rotation mtl 0.5 1 0.5 1")
+    assert '"micro 3e+10 0.2 1e+12 1e+12 0 30 0 rotation mtl 0.5 1 0.5 1"' in (tmp_path / "e.in").read_text()
+    assert vt.read_coeff(tmp_path / "e.in") == "micro 3e+10 0.2 1e+12 1e+12 0 30 0 rotation mtl 0.5 1 0.5 1"
+    vt.write_with_coeff(tmp_path / "e.in", tmp_path / "f.in", "micro 3e+10 0.2 1e+06 1e+07 0 30 5")
+    assert vt.read_coeff(tmp_path / "f.in") == "micro 3e+10 0.2 1e+06 1e+07 0 30 5"
+    assert (tmp_path / "f.in").read_text().count("\n") == (tmp_path / "e.in").read_text().count("\n")
+    with pytest.raises(ValueError, match="no concrete_coeff string"):
+        vt.read_coeff(__file__)
+
+
 @pytest.mark.parametrize("args,msg", [
     (["--fck", "-30"], "--fck -30: the characteristic strength is in MPa, between 5 and 150"),
     (["--fck", "30e6"], "--fck 3e+07: the characteristic strength is in MPa"),
@@ -208,6 +232,9 @@ def test_softening_keyword_reaches_the_bond_coeff(tmp_path):
     (["--fck", "30", "--data", __file__, "--gf-measure", "crack"], "--data: give --gf-measure prism"),
     (["--fck", "30", "--softening", "cubic"], "--softening cubic: expected linear or bilinear PSI RHO"),
     (["--fck", "30", "--softening", "bilinear", "0.6", "2"], "need RHO > 1 and 0 < PSI <= (RHO - 1)/RHO"),
+    (["--fck", "30", "--rotation", "mtl", "0.5", "0.5"], "--rotation mtl 0.5 0.5: expected free, blocked or mtl"),
+    (["--fck", "30", "--rotation", "locked"], "--rotation locked: expected free, blocked or mtl"),
+    (["--fck", "30", "--rotation", "mtl", "0.5", "-1", "0.5", "1"], "the moment transfer coefficients must be >= 0"),
 ])
 def test_calibrate_checks_arguments_first(tmp_path, capsys, args, msg):
     """Bad arguments stop the command line at once (argparse error, status 2), before any work."""
@@ -220,3 +247,47 @@ def test_calibrate_checks_arguments_first(tmp_path, capsys, args, msg):
     assert msg in capsys.readouterr().err
     assert time.time() - t0 < 1.0
     assert not (tmp_path / "w").exists()
+
+
+@pytest.fixture(scope="module")
+def slab_prism(tmp_path_factory):
+    """A fresh packing (seed 2) at the slab sets' DE size and gamma."""
+    d = tmp_path_factory.mktemp("slab_prism")
+    data = str(d / "prism_2.data")
+    prog = os.path.join(BUILD, "dem_specimen") if BUILD else None
+    generate(data, "box", (0.2, 0.2, 0.4), rmin=0.0065, rmax=0.013, seed=2, gamma=1.44,
+             bulk_density=2400.0, program=prog)
+    return d, data
+
+
+def _compression(d, data, name):
+    """Platen strain and stress of a compression run to a tenth of the peak: the press's work
+    per specimen volume (the gauge strain runs ahead of it once the prism localizes)."""
+    r = vt.run_test("compression", data, os.path.join(EXAMPLES, "common", name), str(d / name),
+                    stop=0.1)
+    return np.abs(np.array(r["curve"]["strain"])), np.array(r["curve"]["stress"])
+
+
+def test_moment_transfer_set_crushes_with_most_of_the_code_work(slab_prism):
+    """The set identified with the moment transfer law (c30_37_slab_mtl.in) on a fresh packing:
+    sigma_c within 5 %, and at least 60 % of the work of EN 1992-1-1's curve to eps_cu1 (79 %
+    measured; the post-peak is not a calibration target, the floor says it is no longer
+    brittle). The set without the law, on the same packing, falls to a tenth of its peak before
+    eps_cu1 and takes less than half of that work (33 %; doc/calibration.rst)."""
+    d, data = slab_prism
+    fcm = idf.mc2010_targets(30)["sigma_c"]
+    e = np.linspace(0.0, EPS_CU1, 3501)
+    code = compression_response(e, ec2_compression(e, fcm)[0])
+    eps, s = _compression(d, data, "c30_37_slab_mtl.in")
+    r = compression_response(eps, s)
+    assert r["peak"] == pytest.approx(fcm, rel=0.05)
+    assert r["work"] > 0.6 * code["work"]
+    eps, s = _compression(d, data, "c30_37_slab.in")
+    assert s.max() == pytest.approx(fcm, rel=0.05)
+    # stopped at a tenth of its peak before eps_cu1: the work to the end plus a tenth of the
+    # peak held from there to eps_cu1 bounds its work to eps_cu1 from above
+    k = int(np.argmax(eps))
+    assert eps[k] < EPS_CU1
+    bound = trapezoid(s[:k + 1], eps[:k + 1]) + 0.1 * s.max() * (EPS_CU1 - eps[k])
+    assert bound < 0.5 * code["work"]
+    assert r["work"] > 1.5 * bound      # 2.0 measured (78 against 39 kJ/m3)
