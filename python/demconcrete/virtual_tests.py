@@ -102,19 +102,25 @@ def _write_param_file(path, coeff, pair, gamma, header, fcm=None):
 _COEFF = re.compile(r'concrete_coeff string "([^"]+)"')
 
 
+def _coeff_text(path):
+    """A parameter file's text, checked to hold a concrete_coeff string."""
+    with open(path) as f:
+        text = f.read()
+    if _COEFF.search(text) is None:
+        raise ValueError(f"{path}: no concrete_coeff string (not a parameter file of write_params)")
+    return text
+
+
 def read_coeff(path):
     """The concrete link's coefficients of a parameter file (its concrete_coeff string)."""
-    m = _COEFF.search(open(path).read())
-    if m is None:
-        raise ValueError(f"{path}: no concrete_coeff string (not a parameter file of write_params)")
-    return m.group(1)
+    return _COEFF.search(_coeff_text(path)).group(1)
 
 
 def write_with_coeff(src, dst, coeff):
     """Copy the parameter file src to dst with its concrete_coeff string replaced by coeff."""
-    read_coeff(src)
+    text = _COEFF.sub(lambda m: f'concrete_coeff string "{coeff}"', _coeff_text(src))
     with open(dst, "w") as f:
-        f.write(_COEFF.sub(lambda m: f'concrete_coeff string "{coeff}"', open(src).read()))
+        f.write(text)
 
 
 def _field_strains(x0, x, axis, gauge):

@@ -202,7 +202,6 @@ def test_rotation_keyword_reaches_the_bond_coeff_and_the_elastic_runs(tmp_path):
     """--rotation joins --softening in the links' fixed keywords; free adds none. The elastic
     fit's micro coefficients carry the same keywords (the moment springs add stiffness)."""
     import argparse
-    from demconcrete import virtual_tests as vt
     from demconcrete.calibrate import link_keywords, rotation_keyword
     assert rotation_keyword(["free"]) == ""
     assert rotation_keyword(["mtl", "0.5", "1", "0.5", "1"]) == "rotation mtl 0.5 1 0.5 1"
