@@ -47,8 +47,8 @@ void PairDEMContact::settings(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
-   pair_coeff I J micro E_mu rs phi_c [damping beta] [surface min|mean]
-   pair_coeff I J macro E nu phi_c [hentz a b c] [damping beta] [surface min|mean]
+   pair_coeff I J micro E_mu rs phi_c [damping beta] [surface min|mean] [rolling br er btw etw]
+   pair_coeff I J macro E nu phi_c [hentz a b c] [damping beta] [surface min|mean] [rolling ...]
 ------------------------------------------------------------------------- */
 
 void PairDEMContact::coeff(int narg, char **arg)
@@ -83,6 +83,8 @@ void PairDEMContact::coeff(int narg, char **arg)
   p.tan_phi_c = tan_angle(FLERR, "Pair dem/contact: phi_c", arg[5], lmp);
   p.beta = 0.0;
   p.surface = demc::SURFACE_MIN;
+  p.rolling = 0;
+  p.roll = demc::MomentLaw{0.0, 0.0, 0.0, 0.0};
   if (!(E > 0.0)) error->all(FLERR, "Pair dem/contact: Young modulus must be > 0, got {}", arg[3]);
 
   demc::HentzConstants h{2.5, 2.0, 2.65};
@@ -113,8 +115,23 @@ void PairDEMContact::coeff(int narg, char **arg)
       else
         error->all(FLERR, "Pair dem/contact: surface must be min or mean, got {}", arg[iarg + 1]);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "rolling") == 0) {
+      if (iarg + 5 > narg)
+        error->all(FLERR, "Pair dem/contact: rolling needs 4 values beta_r eta_r beta_tw eta_tw, got {}",
+                   narg - iarg - 1);
+      double v[4];
+      for (int m = 0; m < 4; m++) {
+        v[m] = utils::numeric(FLERR, arg[iarg + 1 + m], false, lmp);
+        if (!(v[m] >= 0.0 && std::isfinite(v[m])))
+          error->all(FLERR,
+                     "Pair dem/contact: rolling coefficients must be finite and >= 0, got {} for {}",
+                     arg[iarg + 1 + m], m == 0 ? "beta_r" : m == 1 ? "eta_r" : m == 2 ? "beta_tw" : "eta_tw");
+      }
+      p.rolling = 1;
+      p.roll = demc::MomentLaw{v[0], v[1], v[2], v[3]};
+      iarg += 5;
     } else {
-      unknown_keyword(lmp, "Pair dem/contact", arg[iarg], "hentz, damping, surface");
+      unknown_keyword(lmp, "Pair dem/contact", arg[iarg], "hentz, damping, surface, rolling");
     }
   }
   if (macro) {
@@ -157,6 +174,15 @@ void PairDEMContact::init_style()
                "give the coefficients again with pair_coeff {} {} after read_restart",
                bad.first.first, bad.first.second, bad.second, bad.first.first, bad.first.second);
   }
+  // the rolling moments need 4 more history values per contact; without rolling the history
+  // stays the shear force alone (memory, and restart files of runs without it)
+  const int want = any_rolling() ? demc::CONTACT_STATE_SIZE : demc::CONTACT_SHEAR_STATE_SIZE;
+  if (fix_history && size_history != want)
+    error->all(FLERR,
+               "Pair dem/contact: rolling was {} after the contact history was created with {} "
+               "values per contact; give every pair_coeff, rolling included, before the first run",
+               want > size_history ? "switched on" : "switched off", size_history);
+  size_history = want;
   PairGranHookeHistory::init_style();
   if (force->special_lj[1] != 0.0)
     error->all(FLERR,
@@ -281,7 +307,7 @@ void PairDEMContact::compute(int eflag, int vflag)
 
       const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
       const double radsum = radius[i] + radius[j];
-      double *hist = &allshear[3 * jj];
+      double *hist = &allshear[size_history * jj];
       if (dx * dx + dy * dy + dz * dz >= radsum * radsum && !touch[jj]) continue;
 
       // the law runs with the lower-key DE first (bit-identical on every rank); the stored
@@ -289,7 +315,14 @@ void PairDEMContact::compute(int eflag, int vflag)
       const bool swap = key_first(key, tag, j, i);
       const int a = swap ? j : i, b = swap ? i : j;
       const double sg = swap ? -1.0 : 1.0;
-      demc::ContactState cs{demc::vec3{sg * hist[0], sg * hist[1], sg * hist[2]}};
+      // the stored moments are those on the list's j too: the rolling moment changes sign with
+      // the roles, the twisting moment does not (the normal turns with them)
+      demc::ContactState cs{demc::vec3{sg * hist[0], sg * hist[1], sg * hist[2]},
+                            demc::vec3{0.0, 0.0, 0.0}, 0.0};
+      if (size_history == demc::CONTACT_STATE_SIZE) {
+        cs.Mr = demc::vec3{sg * hist[3], sg * hist[4], sg * hist[5]};
+        cs.Mt = hist[6];
+      }
       const demc::PairKin kin = demc::pair_kin(x, v, omega, radius, a, b);
       double meff = rmass[a] * rmass[b] / (rmass[a] + rmass[b]);
       if (mask[a] & freeze_group_bit) meff = rmass[b];
@@ -300,6 +333,12 @@ void PairDEMContact::compute(int eflag, int vflag)
         hist[0] = sg * cs.Fs.x;
         hist[1] = sg * cs.Fs.y;
         hist[2] = sg * cs.Fs.z;
+        if (size_history == demc::CONTACT_STATE_SIZE) {
+          hist[3] = sg * cs.Mr.x;
+          hist[4] = sg * cs.Mr.y;
+          hist[5] = sg * cs.Mr.z;
+          hist[6] = cs.Mt;
+        }
         touch[jj] = r.touching;
         // newton on: this pair is computed once, by the owner of i; off: by both owners
         if (newton_pair) {
@@ -315,12 +354,12 @@ void PairDEMContact::compute(int eflag, int vflag)
       if (newton_pair || a < nlocal) {
         demc::add3(f[a], -r.F);
         demc::add3(torque[a], r.Ti);
-        if (fix_dt) fix_dt->add(a, r.n, r.Kn, r.Ks, r.li, 0.0, 0.0);
+        if (fix_dt) fix_dt->add(a, r.n, r.Kn, r.Ks, r.li, r.Kr, r.Ktw);
       }
       if (newton_pair || b < nlocal) {
         demc::add3(f[b], r.F);
         demc::add3(torque[b], r.Tj);
-        if (fix_dt) fix_dt->add(b, r.n, r.Kn, r.Ks, r.lj, 0.0, 0.0);
+        if (fix_dt) fix_dt->add(b, r.n, r.Kn, r.Ks, r.lj, r.Kr, r.Ktw);
       }
       const double w = newton_pair ? 1.0 : (a < nlocal ? 0.5 : 0.0) + (b < nlocal ? 0.5 : 0.0);
       ncontact_local += w;

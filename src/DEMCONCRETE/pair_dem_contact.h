@@ -43,6 +43,13 @@ class PairDEMContact : public PairGranHookeHistory {
   void check_coeffs() const;
 
   double contacts_local() const { return ncontact_local; }
+  // a pair of types has rolling resistance (pair_coeff ... rolling)
+  bool any_rolling() const
+  {
+    for (const auto &p : params)
+      if (p.rolling) return true;
+    return false;
+  }
   double contact_elastic_energy() const { return e_el_local; }
   // for run style verlet/gpu
   const std::vector<demc::ContactParams> &contact_table() const { return params; }

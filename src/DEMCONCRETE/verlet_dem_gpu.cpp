@@ -379,6 +379,10 @@ void VerletDEMGPU::configure_engine()
     for (int t = 1; t <= atom->nbondtypes; t++) links->device_params(t, lp[t]);
   std::vector<demc::ContactParams> cp((atom->ntypes + 1) * (atom->ntypes + 1), demc::ContactParams{});
   if (contacts) cp = contacts->contact_table();
+  // the device keeps the shear force of a contact only, not its rolling moments
+  if (contacts && contacts->any_rolling())
+    error->all(FLERR, "Run style verlet/gpu: pair dem/contact with rolling runs on the CPU only; "
+                      "run without -sf gpu, or give the pair_coeff without the rolling keyword");
   try {
     engine->configure(s, ops, lp, cp);
   } catch (std::exception &e) {

@@ -74,6 +74,8 @@ PAIRS = [
     ("pair_coeff * * macro 30e9 0.5 30", "nu = 0.5 is outside the admissible range"),
     ("pair_coeff * * macro 30e9 0.2 95", "phi_c must be a friction angle in degrees in [0, 90), got 95"),
     ("pair_coeff * * macro 30e9 0.2 30 damping 2", "damping ratio must be in [0, 1], got 2"),
+    ("pair_coeff * * macro 30e9 0.2 30 rolling 0.5 0.25 0.5", "rolling needs 4 values beta_r eta_r beta_tw eta_tw, got 3"),
+    ("pair_coeff * * macro 30e9 0.2 30 rolling 0.5 -1 0.5 0.25", "rolling coefficients must be finite and >= 0, got -1 for eta_r"),
 ]
 
 

@@ -19,7 +19,7 @@ def test_restart_continues_bit_for_bit(tmp_path, rate):
 
 
 @pytest.mark.parametrize("case,sort_every", [("tension", 0), ("tension", 100), ("tension", 150),
-                                             ("pullout", 0), ("slab", 0)])
+                                             ("pullout", 0), ("slab", 0), ("slab_rolling", 0)])
 def test_restart_writes_leave_the_run_unchanged(tmp_path, case, sort_every):
     """restart 100 during a run changes nothing in it, bit for bit (also with atom sorting every
     100 or 150 steps). Before the fix, each restart write made the next re-neighbouring reload
@@ -31,5 +31,5 @@ def test_restart_writes_leave_the_run_unchanged(tmp_path, case, sort_every):
     keep = [k for k, n in enumerate(names) if n != "CPULeft"]    # wall-clock estimate (slab)
     for a, b in zip(plain[:, keep], writing[:, keep]):
         assert np.array_equal(a, b), f"{case}: step {int(a[0])} differs"
-    if case in ("tension", "slab"):
+    if case in ("tension", "slab", "slab_rolling"):
         assert plain[-1, names.index("c_links[4]")] > 0    # links broke while restarts were written

@@ -15,7 +15,7 @@ constexpr double MEFF = 0.004;                // effective mass [kg]
 
 ContactParams contact_params()
 {
-  ContactParams p;
+  ContactParams p{};    // value-initialized: rolling off
   p.E = 31.0e9;
   p.rs = 0.5 / 1.2;
   p.tan_phi_c = 0.55;
@@ -240,4 +240,63 @@ TEST(ContactLaw, LeverArmTorquesConserveAngularMomentum)
   EXPECT_NEAR(norm(r.Ti + r.li * cross(r.n, Fs)), 0.0, 1e-12 * r.li * norm(Fs));
   EXPECT_NEAR(norm(r.Tj + r.lj * cross(r.n, Fs)), 0.0, 1e-12 * r.lj * norm(Fs));
   EXPECT_NEAR(norm(cross(k.d, r.F) + r.Ti + r.Tj), 0.0, 1e-12 * norm(k.d) * norm(r.F));
+}
+
+// Rolling resistance (pair_coeff ... rolling): the links' moment transfer law with the contact's
+// normal force. Pure rolling without slip at fixed overlap (w_i = -Rj a e, w_j = Ri a e: the
+// contact point does not slide, see test_mtl.cpp): the rolling moment grows by k_r dtheta per step,
+// k_r = beta_r Ks Ri Rj, until it is capped at eta_r min(R) Fn; the cap dissipates M_cap times
+// the plastic rotation; the torques on i and j are opposite; separation releases the spring energy.
+TEST(ContactLaw, RollingResistanceElasticThenCapped)
+{
+  ContactParams p = contact_params();
+  p.rolling = 1;
+  p.roll = MomentLaw{0.6, 0.4, 0.3, 0.2};
+  const double Kn = kn_contact(p);
+  const double Ks = p.rs * Kn;
+  const double kr = p.roll.beta_r * Ks * Ri * Rj;
+  const double u = 2e-6, dt = 1e-7;
+  const double D = Ri + Rj - u;
+  const double Mcap = p.roll.eta_r * Rj * Kn * u;
+  const double dth = Mcap / (kr * 200.3);
+  PairKin k = pair_at_rest(vec3{D, 0.0, 0.0}, Ri, Rj);
+  const double a = dth / dt / (Ri + Rj);
+  k.wi = (-Rj * a) * vec3{0.0, 0.0, 1.0};
+  k.wj = (Ri * a) * vec3{0.0, 0.0, 1.0};
+  ContactState s{};
+  int n_elastic = 0, n_capped = 0;
+  for (int step = 1; step <= 400; ++step) {
+    const double m_prev = norm(s.Mr);
+    const ContactResult r = contact_step(p, k, MEFF, s, dt);
+    ASSERT_EQ(r.touching, 1);
+    EXPECT_NEAR(norm(s.Fs), 0.0, 1e-9 * Mcap / Rj) << "no slip at the contact point";
+    const double trial = m_prev + kr * dth;
+    if (trial <= Mcap) {
+      EXPECT_NEAR(norm(s.Mr), trial, 1e-9 * Mcap);
+      EXPECT_EQ(r.w_fric, 0.0);
+      n_elastic++;
+    } else {
+      EXPECT_NEAR(norm(s.Mr), Mcap, 1e-12 * Mcap);
+      EXPECT_NEAR(r.w_fric, Mcap * (trial - Mcap) / kr, 1e-6 * Mcap * (trial - Mcap) / kr);
+      n_capped++;
+    }
+    EXPECT_LT(s.Mr.z, 0.0) << "the moment on j resists its spin";
+    EXPECT_NEAR(norm(r.Ti + r.Tj), 0.0, 1e-12 * Mcap) << "a pure moment pair";
+    EXPECT_DOUBLE_EQ(r.Kr, kr);
+    EXPECT_DOUBLE_EQ(r.Ktw, p.roll.beta_tw * Ks * Ri * Rj);
+  }
+  EXPECT_EQ(n_elastic, 200);
+  EXPECT_EQ(n_capped, 200);
+  const double stored = 0.5 * dot(s.Mr, s.Mr) / kr;
+  const ContactResult r = contact_step(p, pair_at_rest(vec3{Ri + Rj + 1e-7, 0.0, 0.0}, Ri, Rj), MEFF, s, dt);
+  EXPECT_EQ(r.touching, 0);
+  EXPECT_NEAR(r.w_fric, stored, 1e-12 * stored) << "the rolling spring's energy is released";
+  EXPECT_EQ(norm(s.Mr), 0.0);
+  // without rolling the same drive gives no moment at all
+  ContactParams off = contact_params();
+  ContactState s2{};
+  const ContactResult r2 = contact_step(off, k, MEFF, s2, dt);
+  // (the lever-arm torques of the rounding-level shear force aside)
+  EXPECT_LT(norm(r2.Ti + r2.Tj), 1e-9 * Mcap);
+  EXPECT_EQ(r2.Kr, 0.0);
 }

@@ -37,6 +37,18 @@ WRITE_CASES = {
     "slab": (SLAB, "in.slab", {"scale": 2, "time": 0.0006, "gap": 0.0005, "dump_every": 100000,
                                "thermo_every": 100, "neigh_every": 50, "thermo_digits": 17}),
 }
+# the same slab with rolling contacts (pair_coeff ... rolling): 7 history values per contact
+WRITE_CASES["slab_rolling"] = WRITE_CASES["slab"]
+
+
+def rolling_params(tmp, rolling="0.5 0.25 0.5 0.25"):
+    """The slab's concrete set with rolling resistance on its contacts (a file in tmp)."""
+    src = os.path.join(EXAMPLES, "common", "c30_37_slab.in")
+    lines = [l.rstrip("\n") + f" rolling {rolling}" if l.startswith("pair_coeff") else l.rstrip("\n")
+             for l in open(src)]
+    path = os.path.join(tmp, "c30_37_slab_rolling.in")
+    open(path, "w").write("\n".join(lines) + "\n")
+    return path
 
 
 def with_and_without_restarts(tmp, nprocs, case, every=100, **extra):
@@ -44,7 +56,9 @@ def with_and_without_restarts(tmp, nprocs, case, every=100, **extra):
     `every` steps (a multiple of the inputs' re-neighbouring period, 50)."""
     cwd, infile, variables = WRITE_CASES[case]
     variables = dict(variables, **extra)
-    if case == "slab":
+    if case == "slab_rolling":
+        variables["concrete_params"] = rolling_params(tmp)
+    if case.startswith("slab"):
         variables["gen"] = os.path.join(os.environ.get("DEMC_BUILD", os.path.join(EXAMPLES, "..", "build")),
                                         "dem_specimen")
     runs = []

@@ -7,6 +7,7 @@
 #define DEMC_CONCRETE_LINK_H
 
 #include "demc/kinematics.h"
+#include "demc/moment_transfer.h"
 
 namespace demc {
 
@@ -338,29 +339,14 @@ DEMC_HD LinkResult concrete_link_step(const ConcreteParams &p, PairKin k, LinkSt
     r.e_el = e_norm + spring_energy(Fs, Ks);
 
     if (p.rotation == ROT_MTL) {
-      // rolling and twisting springs, elastic-perfectly plastic (doc/model.rst)
-      const double kr = p.beta_r * Ks * k.Ri * k.Rj;
-      const double ktw = p.beta_tw * Ks * k.Ri * k.Rj;
-      const double rmin = dmin(k.Ri, k.Rj);
-      const double afn = Fn > 0.0 ? Fn : -Fn;
-      vec3 Mr = dt > 0.0 ? rotate_tangential(s.Mr, g.n, twist) - (kr * dt) * tangential_part(g.wrel, g.n)
-                         : s.Mr;
-      r.w_fric += cap_magnitude(Mr, p.eta_r * rmin * afn, kr);
-      double Mt = s.Mt - ktw * dt * dot(g.wrel, g.n);
-      double mt_max = p.eta_tw * rmin * afn;
-      if (Mt > mt_max || Mt < -mt_max) {
-        double mc = Mt > 0.0 ? mt_max : -mt_max;
-        if (ktw > 0.0) r.w_fric += mt_max * (fabs(Mt) - mt_max) / ktw;
-        Mt = mc;
-      }
-      s.Mr = Mr;
-      s.Mt = Mt;
-      vec3 M = Mr + Mt * g.n;
-      r.Tj = r.Tj + M;
-      r.Ti = r.Ti - M;
-      r.Kr = kr;
-      r.Ktw = ktw;
-      r.e_el += spring_energy(Mr, kr) + (ktw > 0.0 ? 0.5 * Mt * Mt / ktw : 0.0);
+      // rolling and twisting springs, elastic-perfectly plastic (demc/moment_transfer.h)
+      const MomentStep m = moment_transfer(MomentLaw{p.beta_r, p.eta_r, p.beta_tw, p.eta_tw}, Ks, k,
+                                           g, Fn > 0.0 ? Fn : -Fn, twist, dt, s.Mr, s.Mt, r.w_fric);
+      r.Tj = r.Tj + m.M;
+      r.Ti = r.Ti - m.M;
+      r.Kr = m.Kr;
+      r.Ktw = m.Ktw;
+      r.e_el += m.e_el;
     }
     return r;
   }

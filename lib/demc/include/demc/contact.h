@@ -1,10 +1,13 @@
 // Frictional contact between DEs that touch and are not linked (doc/model.rst):
 // compression-only linear spring with K_n = E_mu S / (Ri + Rj), incremental objective shear with
-// Coulomb friction tan(phi_c), optional viscous normal damping c_n = 2 beta sqrt(m_eff K_n).
+// Coulomb friction tan(phi_c), optional viscous normal damping c_n = 2 beta sqrt(m_eff K_n) and an
+// optional rolling and twisting resistance (the moment transfer law of the links, with the
+// contact's normal force: demc/moment_transfer.h).
 #ifndef DEMC_CONTACT_H
 #define DEMC_CONTACT_H
 
 #include "demc/kinematics.h"
+#include "demc/moment_transfer.h"
 
 namespace demc {
 
@@ -23,16 +26,23 @@ struct ContactParams {
   double tan_phi_c;  // contact friction
   double beta;       // viscous damping ratio of the normal spring (0: none)
   int surface;       // SurfaceMode
+  int rolling;       // 1: rolling and twisting resistance with the law 'roll'
+  MomentLaw roll;    // beta_r, eta_r, beta_tw, eta_tw (rolling only)
 };
 
 struct ContactState {
   vec3 Fs;           // shear force on j [N]
+  vec3 Mr;           // rolling moment on j [N m] (rolling only)
+  double Mt;         // twisting moment on j about n [N m] (rolling only)
 };
-constexpr int CONTACT_STATE_SIZE = 3;
+constexpr int CONTACT_STATE_SIZE = 7;
+// the history a contact keeps when no pair of types rolls: the shear force only
+constexpr int CONTACT_SHEAR_STATE_SIZE = 3;
 
 struct ContactResult {
   vec3 F, Ti, Tj;    // force on j, torques on i and j
   double Kn, Ks;     // stiffnesses for the critical time step (0 when not touching)
+  double Kr, Ktw;    // rotational stiffnesses of the rolling resistance (0 without)
   double li, lj;
   vec3 n;
   double Fn;         // normal force (>= 0)
@@ -52,6 +62,7 @@ DEMC_HD ContactResult contact_step(const ContactParams &p, const PairKin &k, dou
   r.lj = g.lj;
   r.w_fric = 0.0;
   r.w_damp = 0.0;
+  r.Kr = r.Ktw = 0.0;
   const double Rsum = k.Ri + k.Rj;
   const double S = interaction_surface(k.Ri, k.Rj, p.surface);
   const double Kn = p.E * S / Rsum;
@@ -61,6 +72,11 @@ DEMC_HD ContactResult contact_step(const ContactParams &p, const PairKin &k, dou
     // apart: no tension; shear energy left in the spring is released by the separation
     r.w_fric = spring_energy(s.Fs, Ks);
     s.Fs = vec3{0.0, 0.0, 0.0};
+    if (p.rolling) {
+      r.w_fric += moment_energy(p.roll, Ks, k, s.Mr, s.Mt);
+      s.Mr = vec3{0.0, 0.0, 0.0};
+      s.Mt = 0.0;
+    }
     set_no_force(r);
     r.Kn = r.Ks = 0.0;
     r.touching = 0;
@@ -82,6 +98,14 @@ DEMC_HD ContactResult contact_step(const ContactParams &p, const PairKin &k, dou
   s.Fs = Fs;
   set_pair_forces(r, g, fn, Fs, false);
   r.e_el = 0.5 * Kn * u * u + spring_energy(Fs, Ks);
+  if (p.rolling) {
+    const MomentStep m = moment_transfer(p.roll, Ks, k, g, fn, twist, dt, s.Mr, s.Mt, r.w_fric);
+    r.Tj = r.Tj + m.M;
+    r.Ti = r.Ti - m.M;
+    r.Kr = m.Kr;
+    r.Ktw = m.Ktw;
+    r.e_el += m.e_el;
+  }
   return r;
 }
 
