@@ -241,9 +241,12 @@ def main(argv=None):
                 f"links per DE (bulk) {rep['links']['mean_links_bulk']:.2f}")
         rep = reps[0]
     long = None if a.data else _long_prisms(a.workdir, a.seed, a, a.program)
-    res = idf.identify(data, targets, a.workdir, phi_i=a.phi_i, phi_c=a.phi_c, gamma=a.gamma,
-                       hentz=a.hentz, max_iter=a.max_iter, log=log,
-                       keywords=link_keywords(a), long=long)
+    try:
+        res = idf.identify(data, targets, a.workdir, phi_i=a.phi_i, phi_c=a.phi_c, gamma=a.gamma,
+                           hentz=a.hentz, max_iter=a.max_iter, log=log,
+                           keywords=link_keywords(a), long=long)
+    except idf.IdentificationError as e:
+        sys.exit(f"calibrate: {e}")
     p = res["params"]
     ach = res["achieved"]
     rows = " ".join(f"{k} {_unit(k, ach[k])} ({_fmt_err(k, res['errors'][k])})"

@@ -99,6 +99,24 @@ def crack_energy(G1, L1, G2, L2):
     return G1 - g_v * L1, g_v
 
 
+class IdentificationError(ValueError):
+    """The virtual tests gave a value the identification cannot use (named in the message)."""
+
+
+def check_measured(m, it):
+    """Refuse what the residuals cannot take: a fracture energy <= 0, which the crack measure
+    gives when the twin prism's link work is more than twice the prism's (the softening spreads
+    over the volume faster than the crack takes energy)."""
+    if not m["Gf"] > 0:
+        if m.get("gf_measure") == "crack":
+            raise IdentificationError(
+                f"iteration {it}: the crack's fracture energy is {m['Gf']:.4g} J/m2 (link work per "
+                f"section {m['Gf_prism']:.4g} J/m2 on the prism, {m['Gf_long']:.4g} J/m2 on its twin "
+                f"twice as long): the link work grows faster than the prism's length, so there is no "
+                f"crack energy to identify; use --gf-measure prism")
+        raise IdentificationError(f"iteration {it}: the link work per section is {m['Gf']:.4g} J/m2, not > 0")
+
+
 def _prism_length(data):
     """The length (z extent of the box) of a generator data file's prism."""
     with open(data) as f:
@@ -279,6 +297,7 @@ def identify(data, targets, workdir, phi_i=20.0, phi_c=30.0, gamma=1.35, start=N
             best = (score, it, dict(p), m, err, t, c)
         if converged(err):
             break
+        check_measured(m, it)
         x, r = to_x(p), resid(m)
         if x_prev is not None:
             dx, dr = x - x_prev, r - r_prev

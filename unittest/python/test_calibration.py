@@ -174,6 +174,18 @@ def test_report_header_lists_every_calibration_seed():
     assert calibration_specimens(a, [{"n": 1776}]) == "seed 1 (1776 DEs)"
 
 
+def test_a_crack_energy_below_zero_stops_the_identification_with_the_values():
+    # the twin's link work more than twice the prism's: the intercept is negative, and the
+    # residuals (logarithms) cannot take it; the message names both link works and the way out
+    G, _ = idf.crack_energy(120.0, 0.2, 250.0, 0.4)
+    assert G < 0
+    m = {"Gf": G, "Gf_prism": 120.0, "Gf_long": 250.0, "gf_measure": "crack"}
+    with pytest.raises(idf.IdentificationError, match=r"iteration 2: the crack's fracture energy is -10 J/m2 "
+                       r"\(link work per section 120 J/m2 on the prism, 250 J/m2 .*use --gf-measure prism"):
+        idf.check_measured(m, 2)
+    idf.check_measured(dict(m, Gf=1.0), 2)    # > 0 passes
+
+
 def test_crack_energy_splits_link_work_into_crack_and_volume(tmp_path):
     """G(L) = G_crack + g_v L: two prism lengths give both parts; the data file's z extent is
     the length the calibration uses."""
