@@ -103,6 +103,17 @@ class IdentificationError(ValueError):
     """The virtual tests gave a value the identification cannot use (named in the message)."""
 
 
+def _complete(r):
+    """A strength test that ended at its limit before its stress fell to the stop fraction has
+    an unknown peak or fracture energy: the identification must not go on with it."""
+    if not r["complete"]:
+        raise IdentificationError(
+            f"the {r['kind']} test on {os.path.basename(r['data'])} ended at its limit of {r['limit']} "
+            f"with the stress still at {r['stopped_at']:.2f} of its peak: the lattice did not fail by then "
+            f"(parameters {os.path.basename(r['params'])})")
+    return r
+
+
 def check_measured(m, it):
     """Refuse what the residuals cannot take: a fracture energy <= 0, which the crack measure
     gives when the twin prism's link work is more than twice the prism's (the softening spreads
@@ -142,10 +153,10 @@ def _measure(data, params, workdir, tag, log, rates=None, long=None):
         m["per_packing"] = [x[0] for x in ms]
         return m, ms[0][1], ms[0][2]
     rates = rates or {}
-    t = vt.run_test("tension", data, params, os.path.join(workdir, f"tension_{tag}"),
-                    rate=rates.get("tension"))
-    c = vt.run_test("compression", data, params, os.path.join(workdir, f"compression_{tag}"),
-                    rate=rates.get("compression"))
+    t = _complete(vt.run_test("tension", data, params, os.path.join(workdir, f"tension_{tag}"),
+                              rate=rates.get("tension")))
+    c = _complete(vt.run_test("compression", data, params, os.path.join(workdir, f"compression_{tag}"),
+                              rate=rates.get("compression")))
     ca = vt.analyse(c, lo=0.1, hi=0.4)    # E, nu: secant range 10-40 % of fc (EN 12390-13 like)
     m = {"E": ca["E"], "nu": ca["nu"], "sigma_c": c["peak"], "sigma_t": t["peak"],
          "Gf": t["Gf_links"], "Gf_prism": t["Gf_links"], "Gf_curve": t["Gf"],
@@ -155,8 +166,8 @@ def _measure(data, params, workdir, tag, log, rates=None, long=None):
     coeff = vt.read_coeff(params)
     m["Gf_crack"] = broken_link_energy(data, os.path.join(workdir, f"tension_{tag}.breaks"), coeff)[1] / t["area"]
     if long is not None:
-        tl = vt.run_test("tension", long, params, os.path.join(workdir, f"tension_long_{tag}"),
-                         rate=rates.get("tension"))
+        tl = _complete(vt.run_test("tension", long, params, os.path.join(workdir, f"tension_long_{tag}"),
+                                   rate=rates.get("tension")))
         m["Gf_long"] = tl["Gf_links"]
         m["Gf"], m["Gf_volume"] = crack_energy(t["Gf_links"], _prism_length(data), tl["Gf_links"],
                                                _prism_length(long))

@@ -28,11 +28,14 @@ from .curves import trapezoid
 KINDS = ("compression", "tension", "brazilian")
 
 # Defaults per test: strain rate [1/s], stop when the stress falls below stop * peak after the
-# peak, largest number of steps, axis of the load.
+# peak, largest loading strain (rate x time) of a test that has not stopped, axis of the load.
+# The strain limit, not a step count, so that it holds at every DE size (the time step scales
+# with the DEs); these are the strains the earlier limits of 30,000 / 40,000 / 30,000 steps
+# reached at the calibration DE size (time step 1.13 us).
 DEFAULTS = {
-    "compression": dict(rate=0.2, stop=0.6, max_steps=30000, axis=2),
-    "tension": dict(rate=0.02, stop=0.05, max_steps=40000, axis=2),
-    "brazilian": dict(rate=0.05, stop=0.5, max_steps=30000, axis=1),
+    "compression": dict(rate=0.2, stop=0.6, max_strain=6.8e-3, axis=2),
+    "tension": dict(rate=0.02, stop=0.05, max_strain=9.0e-4, axis=2),
+    "brazilian": dict(rate=0.05, stop=0.5, max_strain=1.7e-3, axis=1),
 }
 
 
@@ -142,17 +145,19 @@ def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped",
 
     kind: compression, tension or brazilian; data: generator data file; params: parameter file;
     out: output prefix (out.log, out.breaks, out.json). Stresses are positive in the loading
-    sense (compression for compression and brazilian, tension for tension)."""
+    sense (compression for compression and brazilian, tension for tension). A test ends when
+    the stress has fallen below stop x peak, or at max_steps steps if given, else at the
+    loading strain DEFAULTS[kind]["max_strain"] (whatever the rate and the DE size); one
+    that ends at its limit is marked not complete, with a warning."""
     from lammps import lammps
     if kind not in KINDS:
         raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
     d = DEFAULTS[kind]
     rate = d["rate"] if rate is None else rate
     stop = d["stop"] if stop is None else stop
-    if max_steps is None:
-        # the default limit is made for the default rate: a slower test needs more steps to
-        # the same strain (a test cut at its limit before it failed would look complete)
-        max_steps = int(math.ceil(d["max_steps"] * d["rate"] / rate / chunk)) * chunk
+    # the default limit is a loading time: a slower test or a smaller time step needs more steps
+    # to the same strain (a test cut at its limit before it failed would look complete)
+    t_max = d["max_strain"] / rate if max_steps is None else math.inf
     if chunk % 100:
         raise ValueError("chunk must be a multiple of 100 (the break records are gathered every 100 steps)")
     out = os.path.abspath(out)
@@ -190,7 +195,7 @@ def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped",
         peak, steps, first, complete = 0.0, 0, True, False
         gap0 = lmp.extract_variable("gap0")
         area = lmp.extract_variable("area")
-        while steps < max_steps:
+        while (max_steps is None or steps < max_steps) and (not rows or rows[-1][0] < t_max):
             lmp.command(f"run {chunk}" + ("" if first else " pre no post no"))
             first = False
             steps += chunk
@@ -224,8 +229,10 @@ def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped",
            "gap0": gap0, "area": area, "n_des": int(len(x0)), "n_gauge": int(gauge.sum()),
            "curve": {c: arr[:, i].tolist() for i, c in enumerate(cols)},
            "stopped_at": float(arr[-1, 2] / peak) if peak > 0 else None, "complete": complete}
+    res["limit"] = (f"{max_steps} steps" if max_steps is not None else
+                    f"a loading strain of {d['max_strain']:g} ({steps} steps)")
     if not complete:
-        warnings.warn(f"{kind} test {out}: stopped at its limit of {max_steps} steps with the stress "
+        warnings.warn(f"{kind} test {out}: stopped at its limit of {res['limit']} with the stress "
                       f"at {res['stopped_at']} of its peak, above the stop fraction {stop}: the peak and "
                       f"G_f may be those of an unfinished test; pass a larger max_steps")
     res.update(analyse(res))

@@ -59,7 +59,7 @@ def test_compression_peak_independent_of_rate(workdir):
 def test_brazilian_is_quasi_static_and_slow_tests_run_to_failure(workdir):
     """Halving the Brazilian test's rate changes sigma_sp by less than 5 % (the slab set gave
     5.12, 5.28 and 5.04 MPa at 0.05, 0.025 and 0.0125/s); the slower test needs about twice the
-    steps, which the default step limit (made for the default rate) now grants, so it ends by
+    steps, which the default limit (a loading strain, not a step count) grants, so it ends by
     its stop criterion, not at the limit as an unfinished test."""
     d = str(workdir / "disc_1.data")
     r1 = vt.run_test("brazilian", d, PARAMS, str(workdir / "b_rate1"))
@@ -71,3 +71,19 @@ def test_brazilian_is_quasi_static_and_slow_tests_run_to_failure(workdir):
     with pytest.warns(UserWarning, match="stopped at its limit of 1000 steps"):
         r3 = vt.run_test("brazilian", d, PARAMS, str(workdir / "b_cut"), max_steps=1000)
     assert not r3["complete"]
+
+
+def test_the_default_limit_holds_at_half_the_de_size(workdir):
+    """The default limit is a loading strain: on the same disc scaled by one half (half the DE
+    radii, the same packing rule and DE count), whose time step is half as long, the Brazilian
+    test still ends by its stop criterion, in about twice the steps, and the lattice, the same
+    in DE units, splits at the same stress (5 %: the packings differ by the generator's
+    rounding only). A step limit made for the calibration's DE size cut such tests short and
+    the identification used their peaks and link work."""
+    half = str(workdir / "disc_half.data")
+    generate(half, "cylinder", (0.15, 0.05), rmin=0.0035, rmax=0.007, seed=1, gamma=1.35, program=PROG)
+    r1 = vt.run_test("brazilian", str(workdir / "disc_1.data"), PARAMS, str(workdir / "b_full"))
+    r2 = vt.run_test("brazilian", half, PARAMS, str(workdir / "b_half"))
+    assert r1["complete"] and r2["complete"]
+    assert 1.6 * r1["steps"] < r2["steps"] < 2.5 * r1["steps"]
+    assert r2["peak"] == pytest.approx(r1["peak"], rel=0.05)
