@@ -30,7 +30,7 @@ using namespace DEMC;
 
 PairDEMContact::PairDEMContact(LAMMPS *lmp) :
     PairGranHookeHistory(lmp), acc_index(-1), key_index(-1), fix_dt(nullptr), ncontact_local(0.0),
-    e_el_local(0.0), ntp1(0)
+    e_el_local(0.0), ntp1(0), restart_history(0)
 {
   if (lmp->citeme) lmp->citeme->add(DEMC::cite_demconcrete);
   single_enable = 0;
@@ -177,6 +177,13 @@ void PairDEMContact::init_style()
   // the rolling moments need 4 more history values per contact; without rolling the history
   // stays the shear force alone (memory, and restart files of runs without it)
   const int want = any_rolling() ? demc::CONTACT_STATE_SIZE : demc::CONTACT_SHEAR_STATE_SIZE;
+  if (!fix_history && restart_history && restart_history != want)
+    error->all(FLERR,
+               "Pair dem/contact: the restart file's contacts keep {} history values each (rolling "
+               "{}), the pair_coeff given after read_restart {}; keep rolling as it was in the run "
+               "that wrote the file",
+               restart_history, restart_history == demc::CONTACT_STATE_SIZE ? "on" : "off",
+               want == demc::CONTACT_STATE_SIZE ? "switch it on" : "switch it off");
   if (fix_history && size_history != want)
     error->all(FLERR,
                "Pair dem/contact: rolling was {} after the contact history was created with {} "
@@ -402,6 +409,8 @@ void PairDEMContact::read_restart(FILE *fp)
         if (!problem.empty()) restart_problems[{i, j}] = problem;
       }
     }
+  // the contact history in the file has as many values per contact as this says
+  restart_history = any_rolling() ? demc::CONTACT_STATE_SIZE : demc::CONTACT_SHEAR_STATE_SIZE;
 }
 
 void *PairDEMContact::extract(const char *str, int &dim)

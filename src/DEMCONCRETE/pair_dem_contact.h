@@ -71,7 +71,8 @@ class PairDEMContact : public PairGranHookeHistory {
   class FixDEMTimestep *fix_dt;
   double ncontact_local, e_el_local;
 
-  int ntp1;    // ntypes + 1
+  int ntp1;               // ntypes + 1
+  int restart_history;    // history values per contact of the restart file read (0: none)
   demc::ContactParams &param(int i, int j) { return params[i * ntp1 + j]; }
 };
 

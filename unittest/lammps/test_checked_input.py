@@ -251,3 +251,29 @@ def test_missing_pair_coefficients_are_named():
     err = error_of(script + "bond_coeff 3 interface 38e6 0.01 0.01 28e9 114e6 3.5e6 4 steel 2\n"
                    "create_links all all gamma 1.3 link 1 1 1 chain 2 2 2 link 1 2 3")
     assert err is not None and "Pair dem/contact: no coefficients for atom type 2 (pair_coeff 2 2" in err, err
+
+
+@pytest.mark.parametrize("first,after", [("rolling 0.5 0.25 0.5 0.25", ""), ("", "rolling 0.5 0.25 0.5 0.25")])
+def test_rolling_must_stay_as_the_restart_file_has_it(tmp_path, first, after):
+    """Contacts with rolling keep 7 history values, without it 3: a pair_coeff after read_restart
+    that switches rolling on or off would read the file's contact history with the wrong stride,
+    so it stops the run with both counts named; keeping the setting, the run goes on."""
+    lmp = new_lammps()
+    commands(lmp, BASE + f"""pair_style dem/contact
+pair_coeff * * macro 30e9 0.2 30 {first}
+bond_style dem/concrete
+bond_coeff 1 macro 30e9 0.2 3.5e6 10e6 20 30 4
+{LINKS}
+fix nve all nve/sphere
+fix dt all dem/timestep
+run 10
+write_restart {tmp_path}/r.restart
+""")
+    lmp.close()
+    run = f"read_restart {tmp_path}/r.restart\n{{coeff}}\nfix nve all nve/sphere\nfix dt all dem/timestep\nrun 1"
+    err = error_of(run.format(coeff=f"pair_coeff * * macro 30e9 0.2 30 {after}"))
+    n_file, n_new = (7, 3) if first else (3, 7)
+    assert err is not None and (f"the restart file's contacts keep {n_file} history values each" in err
+                                and ("switch it off" if n_new == 3 else "switch it on") in err), err
+    assert error_of(run.format(coeff=f"pair_coeff * * macro 30e9 0.2 30 {first}")) is None
+    assert error_of(run.format(coeff="")) is None
