@@ -119,13 +119,14 @@ void PairDEMContact::coeff(int narg, char **arg)
       if (iarg + 5 > narg)
         error->all(FLERR, "Pair dem/contact: rolling needs 4 values beta_r eta_r beta_tw eta_tw, got {}",
                    narg - iarg - 1);
+      static const char *const names[4] = {"beta_r", "eta_r", "beta_tw", "eta_tw"};
       double v[4];
       for (int m = 0; m < 4; m++) {
         v[m] = utils::numeric(FLERR, arg[iarg + 1 + m], false, lmp);
         if (!(v[m] >= 0.0 && std::isfinite(v[m])))
           error->all(FLERR,
                      "Pair dem/contact: rolling coefficients must be finite and >= 0, got {} for {}",
-                     arg[iarg + 1 + m], m == 0 ? "beta_r" : m == 1 ? "eta_r" : m == 2 ? "beta_tw" : "eta_tw");
+                     arg[iarg + 1 + m], names[m]);
       }
       p.rolling = 1;
       p.roll = demc::MomentLaw{v[0], v[1], v[2], v[3]};

@@ -48,6 +48,12 @@ struct ConcreteParams {
 // doc/rate_effects.rst rise the fracture energy about as the square root of the strength factor
 constexpr double RATE_ENERGY_DEFAULT = 0.5;
 
+// the link's moment transfer law (rotation mtl)
+DEMC_HD MomentLaw mtl_law(const ConcreteParams &p)
+{
+  return MomentLaw{p.beta_r, p.eta_r, p.beta_tw, p.eta_tw};
+}
+
 // Per-link state, stored as bond history; field 0 must be D0 (BondBPM convention).
 struct LinkState {
   double D0;      // reference distance [m]
@@ -268,10 +274,7 @@ DEMC_HD LinkResult concrete_link_step(const ConcreteParams &p, PairKin k, LinkSt
       // together with the shear (and moment) energy it still held
       r.event = EV_BREAK_TENSION;
       r.w_frac = envelope_work(Ft, del_el, del_r, zeta, rho) - w_before + spring_energy(s.Fs, Ks);
-      if (p.rotation == ROT_MTL) {
-        double kr = p.beta_r * Ks * k.Ri * k.Rj, ktw = p.beta_tw * Ks * k.Ri * k.Rj;
-        r.w_frac += spring_energy(s.Mr, kr) + (ktw > 0.0 ? 0.5 * s.Mt * s.Mt / ktw : 0.0);
-      }
+      if (p.rotation == ROT_MTL) r.w_frac += moment_energy(mtl_law(p), Ks, k, s.Mr, s.Mt);
       s.dmax = dm;
       s.Fs = vec3{0.0, 0.0, 0.0};
       s.Mr = vec3{0.0, 0.0, 0.0};
@@ -308,11 +311,7 @@ DEMC_HD LinkResult concrete_link_step(const ConcreteParams &p, PairKin k, LinkSt
     if (dot(Fs, Fs) > (fs_max > 0.0 ? fs_max * fs_max : 0.0)) {
       r.event = EV_BREAK_SHEAR;
       r.damage = 1.0;
-      double w_mom = 0.0;
-      if (p.rotation == ROT_MTL) {
-        double kr = p.beta_r * Ks * k.Ri * k.Rj, ktw = p.beta_tw * Ks * k.Ri * k.Rj;
-        w_mom = spring_energy(s.Mr, kr) + (ktw > 0.0 ? 0.5 * s.Mt * s.Mt / ktw : 0.0);
-      }
+      const double w_mom = p.rotation == ROT_MTL ? moment_energy(mtl_law(p), Ks, k, s.Mr, s.Mt) : 0.0;
       s.Mr = vec3{0.0, 0.0, 0.0};
       s.Mt = 0.0;
       if (Fn > 0.0 && p.remnant != REMNANT_NONE) {
@@ -340,8 +339,8 @@ DEMC_HD LinkResult concrete_link_step(const ConcreteParams &p, PairKin k, LinkSt
 
     if (p.rotation == ROT_MTL) {
       // rolling and twisting springs, elastic-perfectly plastic (demc/moment_transfer.h)
-      const MomentStep m = moment_transfer(MomentLaw{p.beta_r, p.eta_r, p.beta_tw, p.eta_tw}, Ks, k,
-                                           g, Fn > 0.0 ? Fn : -Fn, twist, dt, s.Mr, s.Mt, r.w_fric);
+      const MomentStep m = moment_transfer(mtl_law(p), Ks, k, g, Fn > 0.0 ? Fn : -Fn, twist, dt,
+                                           s.Mr, s.Mt, r.w_fric);
       r.Tj = r.Tj + m.M;
       r.Ti = r.Ti - m.M;
       r.Kr = m.Kr;

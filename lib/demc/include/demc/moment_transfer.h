@@ -19,6 +19,19 @@ struct MomentStep {
   double e_el;       // elastic energy of the two springs after the step [J]
 };
 
+// Rolling and twisting stiffnesses k_r = beta_r Ks Ri Rj, k_tw = beta_tw Ks Ri Rj
+DEMC_HD void moment_stiffness(const MomentLaw &m, double Ks, const PairKin &k, double &kr, double &ktw)
+{
+  kr = m.beta_r * Ks * k.Ri * k.Rj;
+  ktw = m.beta_tw * Ks * k.Ri * k.Rj;
+}
+
+// Elastic energy of the two springs holding the moments Mr and Mt
+DEMC_HD double moment_spring_energy(double kr, double ktw, vec3 Mr, double Mt)
+{
+  return spring_energy(Mr, kr) + (ktw > 0.0 ? 0.5 * Mt * Mt / ktw : 0.0);
+}
+
 // Advances the stored rolling moment Mr (tangential, objective: turned with the pair's spin
 // 'twist' like the shear force) and twisting moment Mt by the relative spin over dt, caps them at
 // their plastic limits for the normal force magnitude afn, and adds the energy the caps
@@ -28,8 +41,8 @@ DEMC_HD MomentStep moment_transfer(const MomentLaw &m, double Ks, const PairKin 
                                    vec3 &Mr, double &Mt, double &w)
 {
   MomentStep r;
-  const double kr = m.beta_r * Ks * k.Ri * k.Rj;
-  const double ktw = m.beta_tw * Ks * k.Ri * k.Rj;
+  double kr, ktw;
+  moment_stiffness(m, Ks, k, kr, ktw);
   const double rmin = dmin(k.Ri, k.Rj);
   vec3 mr = dt > 0.0 ? rotate_tangential(Mr, g.n, twist) - (kr * dt) * tangential_part(g.wrel, g.n)
                      : Mr;
@@ -46,16 +59,16 @@ DEMC_HD MomentStep moment_transfer(const MomentLaw &m, double Ks, const PairKin 
   r.M = mr + mt * g.n;
   r.Kr = kr;
   r.Ktw = ktw;
-  r.e_el = spring_energy(mr, kr) + (ktw > 0.0 ? 0.5 * mt * mt / ktw : 0.0);
+  r.e_el = moment_spring_energy(kr, ktw, mr, mt);
   return r;
 }
 
 // Elastic energy the two springs hold (released when the pair separates)
 DEMC_HD double moment_energy(const MomentLaw &m, double Ks, const PairKin &k, vec3 Mr, double Mt)
 {
-  const double kr = m.beta_r * Ks * k.Ri * k.Rj;
-  const double ktw = m.beta_tw * Ks * k.Ri * k.Rj;
-  return spring_energy(Mr, kr) + (ktw > 0.0 ? 0.5 * Mt * Mt / ktw : 0.0);
+  double kr, ktw;
+  moment_stiffness(m, Ks, k, kr, ktw);
+  return moment_spring_energy(kr, ktw, Mr, Mt);
 }
 
 }    // namespace demc
