@@ -25,7 +25,7 @@ import numpy as np
 
 from .curves import trapezoid
 
-KINDS = ("compression", "tension", "brazilian")
+KINDS = ("compression", "tension", "brazilian", "triaxial")
 
 # Defaults per test: strain rate [1/s], stop when the stress falls below stop * peak after the
 # peak, largest loading strain (rate x time) of a test that has not stopped, axis of the load.
@@ -36,6 +36,8 @@ DEFAULTS = {
     "compression": dict(rate=0.2, stop=0.6, max_strain=6.8e-3, axis=2),
     "tension": dict(rate=0.02, stop=0.05, max_strain=9.0e-4, axis=2),
     "brazilian": dict(rate=0.05, stop=0.5, max_strain=1.7e-3, axis=1),
+    # confined compression peaks later and falls more slowly: stop just after the peak
+    "triaxial": dict(rate=0.2, stop=0.85, max_strain=2.0e-2, axis=2),
 }
 
 
@@ -139,19 +141,44 @@ def _field_strains(x0, x, axis, gauge):
     return eps[axis], 0.5 * (eps[lat[0]] + eps[lat[1]])
 
 
+def open_script(script, variables, log):
+    """A LAMMPS instance (Python module, this process) that has read the script of
+    scripts_dir() with the variables set (-var); the caller closes it."""
+    from lammps import lammps
+    args = ["-log", log, "-screen", "none", "-nocite"]
+    for k, v in variables.items():
+        args += ["-var", k, str(v)]
+    cwd = os.getcwd()
+    lmp = lammps(cmdargs=args)
+    try:
+        os.chdir(scripts_dir())
+        lmp.file(script)
+    except Exception:
+        lmp.close()
+        raise
+    finally:
+        os.chdir(cwd)
+    return lmp
+
+
 def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped", chunk=100,
-             max_steps=None, stop=None, variables=None, keep_log=True):
+             max_steps=None, stop=None, variables=None, keep_log=True, confine=None):
     """Run one virtual test; return a dict with the curve and the analysis (see analyse).
 
-    kind: compression, tension or brazilian; data: generator data file; params: parameter file;
+    kind: compression, tension, brazilian or triaxial (compression under the lateral pressure
+    confine, Pa, in.triaxial); data: generator data file; params: parameter file;
     out: output prefix (out.log, out.breaks, out.json). Stresses are positive in the loading
     sense (compression for compression and brazilian, tension for tension). A test ends when
     the stress has fallen below stop x peak, or at max_steps steps if given, else at the
     loading strain DEFAULTS[kind]["max_strain"] (whatever the rate and the DE size); one
     that ends at its limit is marked not complete, with a warning."""
-    from lammps import lammps
     if kind not in KINDS:
         raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
+    if (kind == "triaxial") != (confine is not None):
+        raise ValueError("confine (the lateral pressure, Pa) is given for kind triaxial and only for it")
+    if confine is not None and not confine > 0:
+        raise ValueError(f"confine must be a pressure > 0 (Pa), got {confine}; "
+                         "the unconfined test is kind compression")
     d = DEFAULTS[kind]
     rate = d["rate"] if rate is None else rate
     stop = d["stop"] if stop is None else stop
@@ -164,16 +191,12 @@ def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped",
     var = {"data": os.path.abspath(data), "params": os.path.abspath(params), "rate": rate,
            "damping": damping, "lateral": lateral, "steps": 0, "out": out,
            "thermo_every": 1000}
+    if confine is not None:
+        var["confine"] = confine
     var.update(variables or {})
-    args = ["-log", out + ".log" if keep_log else "none", "-screen", "none", "-nocite"]
-    for k, v in var.items():
-        args += ["-var", k, str(v)]
     cwd = os.getcwd()
-    lmp = lammps(cmdargs=args)
+    lmp = open_script("in." + kind, var, out + ".log" if keep_log else "none")
     try:
-        os.chdir(scripts_dir())
-        lmp.file("in." + kind)
-        os.chdir(cwd)
         for name, expr in (("nlinks", "c_links[1]"), ("ntens", "c_links[4]"),
                            ("nshear", "c_links[5]"), ("wfrac", "c_en[3]"), ("kin", "ke")):
             lmp.command(f"variable demc_{name} equal {expr}")
@@ -225,7 +248,7 @@ def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped",
             "broken_shear", "w_fracture", "ke"]
     arr = np.array(rows)
     res = {"kind": kind, "data": os.path.abspath(data), "params": os.path.abspath(params),
-           "rate": rate, "damping": damping, "lateral": lateral, "steps": steps,
+           "rate": rate, "damping": damping, "lateral": lateral, "steps": steps, "confine": confine,
            "gap0": gap0, "area": area, "n_des": int(len(x0)), "n_gauge": int(gauge.sum()),
            "curve": {c: arr[:, i].tolist() for i, c in enumerate(cols)},
            "stopped_at": float(arr[-1, 2] / peak) if peak > 0 else None, "complete": complete}

@@ -7,6 +7,8 @@ import shutil
 import pytest
 from demtest import EXAMPLES, run_lmp, thermo_tables
 
+from demconcrete import interlock as il
+from demconcrete import triaxial as tx
 from demconcrete import virtual_tests as vt
 from demconcrete.specimen import generate
 
@@ -18,7 +20,8 @@ PARAMS = os.path.join(EXAMPLES, "common", "c30_37.in")
 @pytest.fixture(scope="module")
 def workdir(tmp_path_factory):
     d = tmp_path_factory.mktemp("vt")
-    for f in ("specimen.in", "platens.in", "outputs.in", "in.compression", "in.tension", "in.brazilian"):
+    for f in ("specimen.in", "platens.in", "outputs.in", "confinement.in", "in.compression",
+              "in.tension", "in.brazilian", "in.triaxial"):
         shutil.copy(os.path.join(EXAMPLES, "calibration", f), d)
     generate(str(d / "disc_1.data"), "cylinder", (0.3, 0.1), rmin=0.007, rmax=0.014, seed=1,
              gamma=1.35, program=PROG)
@@ -87,3 +90,64 @@ def test_the_default_limit_holds_at_half_the_de_size(workdir):
     assert r1["complete"] and r2["complete"]
     assert 1.6 * r1["steps"] < r2["steps"] < 2.5 * r1["steps"]
     assert r2["peak"] == pytest.approx(r1["peak"], rel=0.05)
+
+
+def test_lateral_pressure_gives_the_elastic_lateral_strain(workdir):
+    """in.triaxial with the platens at rest: 2 MPa on the side faces compress the gauge region
+    laterally as an elastic prism with the platens' axial restraint would, eps_lat =
+    -p (1 - 2 nu)(1 + nu) / E with E, nu of the compression test (about -4.1e-5 for the slab
+    set; the set's prism gives 15 % more: the clamped ends and a cross-section of ten DEs
+    depart from the uniform state, hence 25 %). A pressure not applied, or applied twice,
+    fails."""
+    p = str(workdir / "prism_1.data")
+    c = vt.run_test("compression", p, PARAMS, str(workdir / "tx_el_c"))
+    with pytest.warns(UserWarning, match="stopped at its limit of 2500 steps"):
+        r = vt.run_test("triaxial", p, PARAMS, str(workdir / "tx_el"), rate=1e-12, confine=2e6,
+                        max_steps=2500)
+    lat = r["curve"]["eps_lateral"][-1]
+    print("lateral strain", lat, "elastic", -2e6 * (1 - 2 * c["nu"]) * (1 + c["nu"]) / c["E"])
+    assert lat == pytest.approx(-2e6 * (1 - 2 * c["nu"]) * (1 + c["nu"]) / c["E"], rel=0.25)
+
+
+def test_confined_strength_at_low_pressure_follows_the_codes(workdir):
+    """At sigma_3 = 0.05 f_c the peak axial stress lies within 10 % of both EN 1992-1-1 3.1.9
+    (1.25 f_c) and Richart's f_c + 4.1 sigma_3 (1.21 f_c): the confinement gain of the lattice
+    at the low pressures of a slab under a missile (doc/validation.md gives the series)."""
+    p = str(workdir / "prism_1.data")
+    c = vt.run_test("compression", p, PARAMS, str(workdir / "tx_c"))
+    r = vt.run_test("triaxial", p, PARAMS, str(workdir / "tx_5"), confine=0.05 * c["peak"])
+    assert r["complete"]
+    rows = tx.compare([c, r])
+    print(tx.table(rows))
+    assert rows[1]["ratio_ec2"] == pytest.approx(1.0, abs=0.10)
+    assert rows[1]["ratio_richart"] == pytest.approx(1.0, abs=0.10)
+
+
+def test_triaxial_input_refuses_a_pressure_that_is_not_one(workdir):
+    with pytest.raises(RuntimeError, match=r"confine must be a pressure > 0 \(Pa\), got 0"):
+        run_lmp("in.triaxial", str(workdir), variables={"params": PARAMS, "confine": 0}, log="tx_bad.log")
+    with pytest.raises(ValueError, match="given for kind triaxial and only for it"):
+        vt.run_test("compression", str(workdir / "prism_1.data"), PARAMS, str(workdir / "x"), confine=1e6)
+    with pytest.raises(ValueError, match="confine must be a pressure > 0"):
+        vt.run_test("triaxial", str(workdir / "prism_1.data"), PARAMS, str(workdir / "x"), confine=-1e6)
+
+
+def test_crack_transmits_shear_as_walraven_reinhardt_once_its_faces_touch(workdir):
+    """in.interlock with unbreakable halves (the crack alone): at a width of 0.5 mm almost
+    nothing passes until the slip brings the faces together (below 0.3 MPa at 0.1 mm), and at
+    0.4 mm of slip the shear stress lies within a factor of two of Walraven and Reinhardt's
+    relation for f_cc 45 MPa (2.9 MPa; measured 4.3 MPa on this prism, 3.0 on the slab set's:
+    the lattice's crack faces are spheres, which interlock more stiffly once they touch and
+    never crush, so the ratio grows with the slip); a crack of 0.2 mm transmits more at the
+    same slip."""
+    p = str(workdir / "prism_1.data")
+    hold = il.holder_params(PARAMS, str(workdir / "holders.in"))
+    rows = {}
+    for w in (2e-4, 5e-4):
+        ts = il.run(p, hold, w, str(workdir / f"il_{w:g}"), slip=1.2e-3)
+        rows[w] = il.compare(ts, w, 45e6, [1e-4, 4e-4])
+        print(il.table(rows[w], w))
+    assert rows[5e-4][0]["tau"] < 0.3e6
+    r = rows[5e-4][1]
+    assert 0.5 < r["tau"] / r["tau_wr"] < 2.0
+    assert rows[2e-4][1]["tau"] > r["tau"]

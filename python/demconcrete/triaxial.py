@@ -1,0 +1,111 @@
+"""Confined (triaxial) compression: the DEM's strength under a lateral pressure against the
+relations of the codes and of the tests they rest on.
+
+    python3 -m demconcrete.triaxial --data prism_1.data --params ../common/c30_37_slab.in \\
+        --confine 0 2e6 4e6 8e6 16e6 --workdir tri --out triaxial.json
+
+runs examples/calibration/in.compression (confine 0) and in.triaxial (the lateral pressure
+sigma_3 on the four side faces, then the platens close), and tabulates the peak axial stress
+sigma_1 against
+
+- EN 1992-1-1:2004, 3.1.9, Eqs. (3.24)-(3.25): f_c,c = f_c (1 + 5 sigma_3 / f_c) up to
+  sigma_3 = 0.05 f_c, f_c (1.125 + 2.5 sigma_3 / f_c) beyond (written for f_ck; applied here to
+  the unconfined strength of the same specimen, a mean value);
+- Richart, Brandtzaeg and Brown (1928), "A study of the failure of concrete under combined
+  compressive stresses", Univ. of Illinois Eng. Exp. Station Bulletin 185: f_cc = f_c +
+  4.1 sigma_3, from their cylinders under fluid pressure.
+
+The confinement gain k = (sigma_1 - f_c) / sigma_3 of each test is reported besides."""
+import json
+import os
+
+RICHART_K = 4.1
+
+
+def ec2_confined_strength(fc, sigma3):
+    """EN 1992-1-1 3.1.9, Eqs. (3.24)-(3.25): the strength under a lateral pressure sigma3."""
+    if sigma3 < 0:
+        raise ValueError(f"sigma3 is a lateral pressure >= 0, got {sigma3}")
+    if sigma3 <= 0.05 * fc:
+        return fc * (1.0 + 5.0 * sigma3 / fc)
+    return fc * (1.125 + 2.5 * sigma3 / fc)
+
+
+def richart_confined_strength(fc, sigma3, k=RICHART_K):
+    """Richart et al. (1928): f_cc = f_c + k sigma3, k = 4.1."""
+    if sigma3 < 0:
+        raise ValueError(f"sigma3 is a lateral pressure >= 0, got {sigma3}")
+    return fc + k * sigma3
+
+
+def compare(results):
+    """Rows {'sigma3', 'sigma1', 'strain_at_peak', 'k', 'ec2', 'richart', 'ratio_ec2',
+    'ratio_richart'} of virtual-test results (one with confine None or 0: the unconfined
+    strength f_c of the same specimen, which the relations take)."""
+    un = [r for r in results if not r.get("confine")]
+    if not un:
+        raise ValueError("the series needs the unconfined test (confine 0): the relations take its f_c")
+    fc = un[0]["peak"]
+    rows = []
+    for r in sorted(results, key=lambda r: r.get("confine") or 0.0):
+        s3 = r.get("confine") or 0.0
+        e2, ri = ec2_confined_strength(fc, s3), richart_confined_strength(fc, s3)
+        rows.append({"sigma3": s3, "sigma1": r["peak"], "strain_at_peak": r["strain_at_peak"],
+                     "complete": r["complete"], "k": (r["peak"] - fc) / s3 if s3 > 0 else None,
+                     "ec2": e2, "richart": ri, "ratio_ec2": r["peak"] / e2,
+                     "ratio_richart": r["peak"] / ri})
+    return rows
+
+
+def table(rows):
+    """Markdown table of compare's rows."""
+    lines = ["| sigma_3 | sigma_1 (DEM) | at strain | k = (sigma_1 - f_c) / sigma_3 | EN 1992-1-1 3.1.9 | "
+             "DEM / EN 1992 | Richart (k 4.1) | DEM / Richart |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for r in rows:
+        k = f"{r['k']:.1f}" if r["k"] is not None else "-"
+        mark = "" if r["complete"] else " (not past its peak)"
+        lines.append(f"| {r['sigma3'] / 1e6:.1f} MPa | {r['sigma1'] / 1e6:.1f} MPa{mark} | "
+                     f"{1e3 * r['strain_at_peak']:.2f}e-3 | {k} | {r['ec2'] / 1e6:.1f} MPa | "
+                     f"{r['ratio_ec2']:.2f} | {r['richart'] / 1e6:.1f} MPa | {r['ratio_richart']:.2f} |")
+    return "\n".join(lines)
+
+
+def run_series(data, params, confine, workdir, rate=None):
+    """The unconfined and confined tests of one specimen; the virtual-test results."""
+    from . import virtual_tests as vt
+    os.makedirs(workdir, exist_ok=True)
+    res = []
+    for s3 in confine:
+        if s3 < 0:
+            raise ValueError(f"--confine takes pressures >= 0 (Pa), got {s3}")
+        out = os.path.join(workdir, f"triaxial_{s3:g}")
+        if s3 == 0:
+            res.append(vt.run_test("compression", data, params, out, rate=rate))
+        else:
+            res.append(vt.run_test("triaxial", data, params, out, rate=rate, confine=s3))
+    return res
+
+
+def main(argv=None):
+    import argparse
+    p = argparse.ArgumentParser(prog="python3 -m demconcrete.triaxial",
+                                description="confined compression series against EN 1992-1-1 3.1.9 and Richart")
+    p.add_argument("--data", required=True, help="specimen data file (a prism of make_specimen.sh)")
+    p.add_argument("--params", required=True, help="parameter file of the concrete")
+    p.add_argument("--confine", type=float, nargs="+", required=True,
+                   help="lateral pressures (Pa); 0, the unconfined test, is added if missing")
+    p.add_argument("--rate", type=float, help="axial strain rate (1/s), default that of the virtual tests")
+    p.add_argument("--workdir", default="triaxial")
+    p.add_argument("--out", default="triaxial.json")
+    a = p.parse_args(argv)
+    confine = sorted(set([0.0] + a.confine))
+    rows = compare(run_series(a.data, a.params, confine, a.workdir, a.rate))
+    print(table(rows))
+    with open(a.out, "w") as f:
+        json.dump({"data": os.path.abspath(a.data), "params": os.path.abspath(a.params), "rows": rows}, f, indent=1)
+    return rows
+
+
+if __name__ == "__main__":
+    main()

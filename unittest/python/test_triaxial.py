@@ -1,0 +1,39 @@
+"""The confined-strength relations of demconcrete.triaxial: EN 1992-1-1 3.1.9 (continuous at
+its switch, sigma_3 = 0.05 f_c) and Richart's f_c + 4.1 sigma_3, and the series' comparison."""
+import pytest
+
+from demconcrete import triaxial as tx
+
+
+def test_ec2_relation_is_continuous_at_its_switch_and_values():
+    fc = 38e6
+    s = 0.05 * fc
+    assert tx.ec2_confined_strength(fc, s) == pytest.approx(1.25 * fc)
+    assert tx.ec2_confined_strength(fc, s * (1 + 1e-9)) == pytest.approx(1.25 * fc, rel=1e-8)
+    assert tx.ec2_confined_strength(fc, 0) == fc
+    # beyond the switch the gain per MPa of pressure is 2.5
+    assert tx.ec2_confined_strength(fc, 8e6) == pytest.approx(1.125 * 38e6 + 2.5 * 8e6)
+
+
+def test_richart_relation():
+    assert tx.richart_confined_strength(30e6, 5e6) == pytest.approx(50.5e6)
+
+
+@pytest.mark.parametrize("f", [tx.ec2_confined_strength, tx.richart_confined_strength])
+def test_a_negative_pressure_is_refused(f):
+    with pytest.raises(ValueError, match="lateral pressure >= 0"):
+        f(30e6, -1e6)
+
+
+def _res(confine, peak):
+    return {"confine": confine, "peak": peak, "strain_at_peak": 1e-3, "complete": True}
+
+
+def test_compare_takes_the_unconfined_strength_of_the_series():
+    rows = tx.compare([_res(4e6, 60e6), _res(None, 40e6)])
+    assert [r["sigma3"] for r in rows] == [0.0, 4e6]
+    assert rows[1]["k"] == pytest.approx(5.0)
+    assert rows[1]["ratio_richart"] == pytest.approx(60 / 56.4)
+    assert "| 4.0 MPa | 60.0 MPa |" in tx.table(rows)
+    with pytest.raises(ValueError, match="needs the unconfined test"):
+        tx.compare([_res(4e6, 60e6)])
