@@ -15,7 +15,13 @@ sigma_1 against
   compressive stresses", Univ. of Illinois Eng. Exp. Station Bulletin 185: f_cc = f_c +
   4.1 sigma_3, from their cylinders under fluid pressure.
 
-The confinement gain k = (sigma_1 - f_c) / sigma_3 of each test is reported besides."""
+The confinement gain k = (sigma_1 - f_c) / sigma_3 of each test is reported besides.
+
+With --load tension --faces x the series is one of direct tension under a lateral compression
+sigma_2 on the two faces normal to x (a biaxial tension-compression state), against Kupfer,
+Hilsdorf and Ruesch (1969), "Behavior of concrete under biaxial stresses", ACI Journal 66(8)
+656-666, whose tensile strength falls about linearly with the compression:
+f_t(sigma_2) = f_t (1 - 0.8 sigma_2 / f_c) (--fc: the concrete's compressive strength)."""
 import json
 import os
 
@@ -38,17 +44,49 @@ def richart_confined_strength(fc, sigma3, k=RICHART_K):
     return fc + k * sigma3
 
 
+def kupfer_tension(ft, fc, sigma2):
+    """Kupfer et al. (1969): the tensile strength under a lateral compression sigma2 >= 0."""
+    if sigma2 < 0:
+        raise ValueError(f"sigma2 is a lateral compression >= 0, got {sigma2}")
+    return ft * (1.0 - 0.8 * sigma2 / fc)
+
+
+def _by_pressure(results, what):
+    """The unconfined test's peak (the reference) and (pressure, result) pairs in order."""
+    un = [r for r in results if not r.get("confine")]
+    if not un:
+        raise ValueError(f"the series needs the unconfined test (confine 0): {what}")
+    return un[0]["peak"], sorted(((r.get("confine") or 0.0, r) for r in results), key=lambda t: t[0])
+
+
+def compare_tension(results, fc):
+    """Rows {'sigma2', 'ft', 'ratio_uniaxial', 'kupfer', 'ratio_kupfer'} of tension results
+    (one unconfined: its f_t is the reference)."""
+    ft, series = _by_pressure(results, "its f_t is the reference")
+    rows = []
+    for s2, r in series:
+        k = kupfer_tension(ft, fc, s2)
+        rows.append({"sigma2": s2, "ft": r["peak"], "complete": r["complete"],
+                     "ratio_uniaxial": r["peak"] / ft, "kupfer": k, "ratio_kupfer": r["peak"] / k})
+    return rows
+
+
+def table_tension(rows):
+    lines = ["| sigma_2 (compression) | f_t (DEM) | DEM / uniaxial | Kupfer et al. | DEM / Kupfer |",
+             "| --- | --- | --- | --- | --- |"]
+    for r in rows:
+        lines.append(f"| {r['sigma2'] / 1e6:.1f} MPa | {r['ft'] / 1e6:.2f} MPa | {r['ratio_uniaxial']:.2f} | "
+                     f"{r['kupfer'] / 1e6:.2f} MPa | {r['ratio_kupfer']:.2f} |")
+    return "\n".join(lines)
+
+
 def compare(results):
     """Rows {'sigma3', 'sigma1', 'strain_at_peak', 'k', 'ec2', 'richart', 'ratio_ec2',
     'ratio_richart'} of virtual-test results (one with confine None or 0: the unconfined
     strength f_c of the same specimen, which the relations take)."""
-    un = [r for r in results if not r.get("confine")]
-    if not un:
-        raise ValueError("the series needs the unconfined test (confine 0): the relations take its f_c")
-    fc = un[0]["peak"]
+    fc, series = _by_pressure(results, "the relations take its f_c")
     rows = []
-    for r in sorted(results, key=lambda r: r.get("confine") or 0.0):
-        s3 = r.get("confine") or 0.0
+    for s3, r in series:
         e2, ri = ec2_confined_strength(fc, s3), richart_confined_strength(fc, s3)
         rows.append({"sigma3": s3, "sigma1": r["peak"], "strain_at_peak": r["strain_at_peak"],
                      "complete": r["complete"], "k": (r["peak"] - fc) / s3 if s3 > 0 else None,
@@ -71,19 +109,25 @@ def table(rows):
     return "\n".join(lines)
 
 
-def run_series(data, params, confine, workdir, rate=None):
-    """The unconfined and confined tests of one specimen; the virtual-test results."""
+def run_series(data, params, confine, workdir, rate=None, load="compression", faces="xy"):
+    """The unconfined and confined tests of one specimen; the virtual-test results. Tension
+    under a lateral pressure stops at half its peak: its broken pieces would let the pressed
+    face DEs loose."""
     from . import virtual_tests as vt
     os.makedirs(workdir, exist_ok=True)
     res = []
     for s3 in confine:
         if s3 < 0:
             raise ValueError(f"--confine takes pressures >= 0 (Pa), got {s3}")
-        out = os.path.join(workdir, f"triaxial_{s3:g}")
-        if s3 == 0:
+        out = os.path.join(workdir, f"{load}_{faces}_{s3:g}")
+        if load == "tension":
+            res.append(vt.run_test("tension", data, params, out, rate=rate, stop=0.5 if s3 else None,
+                                   confine=s3 if s3 else None, confine_faces=faces))
+        elif s3 == 0:
             res.append(vt.run_test("compression", data, params, out, rate=rate))
         else:
-            res.append(vt.run_test("triaxial", data, params, out, rate=rate, confine=s3))
+            res.append(vt.run_test("triaxial", data, params, out, rate=rate, confine=s3,
+                                   confine_faces=faces))
     return res
 
 
@@ -96,12 +140,24 @@ def main(argv=None):
     p.add_argument("--confine", type=float, nargs="+", required=True,
                    help="lateral pressures (Pa); 0, the unconfined test, is added if missing")
     p.add_argument("--rate", type=float, help="axial strain rate (1/s), default that of the virtual tests")
+    p.add_argument("--load", choices=("compression", "tension"), default="compression",
+                   help="the axial load under the lateral pressure")
+    p.add_argument("--faces", choices=("xy", "x"), default="xy",
+                   help="the side faces the pressure acts on: all four, or the two normal to x (biaxial)")
+    p.add_argument("--fc", type=float, help="compressive strength (Pa) for Kupfer's relation (--load tension)")
     p.add_argument("--workdir", default="triaxial")
     p.add_argument("--out", default="triaxial.json")
     a = p.parse_args(argv)
+    if a.load == "tension" and not (a.fc and a.fc > 1e6):
+        p.error("--load tension needs --fc, the compressive strength in Pa (C30/37: 38e6)")
     confine = sorted(set([0.0] + a.confine))
-    rows = compare(run_series(a.data, a.params, confine, a.workdir, a.rate))
-    print(table(rows))
+    res = run_series(a.data, a.params, confine, a.workdir, a.rate, a.load, a.faces)
+    if a.load == "tension":
+        rows = compare_tension(res, a.fc)
+        print(table_tension(rows))
+    else:
+        rows = compare(res)
+        print(table(rows))
     with open(a.out, "w") as f:
         json.dump({"data": os.path.abspath(a.data), "params": os.path.abspath(a.params), "rows": rows}, f, indent=1)
     return rows

@@ -162,11 +162,13 @@ def open_script(script, variables, log):
 
 
 def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped", chunk=100,
-             max_steps=None, stop=None, variables=None, keep_log=True, confine=None):
+             max_steps=None, stop=None, variables=None, keep_log=True, confine=None,
+             confine_faces="xy"):
     """Run one virtual test; return a dict with the curve and the analysis (see analyse).
 
     kind: compression, tension, brazilian or triaxial (compression under the lateral pressure
-    confine, Pa, in.triaxial); data: generator data file; params: parameter file;
+    confine, Pa, in.triaxial; tension also takes one); confine_faces: xy (all four side faces)
+    or x (the two normal to x: a biaxial state); data: generator data file; params: parameter file;
     out: output prefix (out.log, out.breaks, out.json). Stresses are positive in the loading
     sense (compression for compression and brazilian, tension for tension). A test ends when
     the stress has fallen below stop x peak, or at max_steps steps if given, else at the
@@ -174,11 +176,15 @@ def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped",
     that ends at its limit is marked not complete, with a warning."""
     if kind not in KINDS:
         raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
-    if (kind == "triaxial") != (confine is not None):
-        raise ValueError("confine (the lateral pressure, Pa) is given for kind triaxial and only for it")
+    if kind == "triaxial" and confine is None:
+        raise ValueError("kind triaxial needs confine (the lateral pressure, Pa)")
+    if confine is not None and kind not in ("triaxial", "tension"):
+        raise ValueError(f"confine (the lateral pressure, Pa) applies to kinds triaxial and tension, not {kind}")
+    if confine_faces not in ("xy", "x"):
+        raise ValueError(f"confine_faces must be xy or x, got {confine_faces!r}")
     if confine is not None and not confine > 0:
         raise ValueError(f"confine must be a pressure > 0 (Pa), got {confine}; "
-                         "the unconfined test is kind compression")
+                         "leave it out for the unconfined test")
     d = DEFAULTS[kind]
     rate = d["rate"] if rate is None else rate
     stop = d["stop"] if stop is None else stop
@@ -193,6 +199,7 @@ def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped",
            "thermo_every": 1000}
     if confine is not None:
         var["confine"] = confine
+        var["confine_faces"] = confine_faces
     var.update(variables or {})
     cwd = os.getcwd()
     lmp = open_script("in." + kind, var, out + ".log" if keep_log else "none")
@@ -249,6 +256,7 @@ def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped",
     arr = np.array(rows)
     res = {"kind": kind, "data": os.path.abspath(data), "params": os.path.abspath(params),
            "rate": rate, "damping": damping, "lateral": lateral, "steps": steps, "confine": confine,
+           "confine_faces": confine_faces if confine is not None else None,
            "gap0": gap0, "area": area, "n_des": int(len(x0)), "n_gauge": int(gauge.sum()),
            "curve": {c: arr[:, i].tolist() for i, c in enumerate(cols)},
            "stopped_at": float(arr[-1, 2] / peak) if peak > 0 else None, "complete": complete}

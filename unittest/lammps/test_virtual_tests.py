@@ -126,7 +126,7 @@ def test_confined_strength_at_low_pressure_follows_the_codes(workdir):
 def test_triaxial_input_refuses_a_pressure_that_is_not_one(workdir):
     with pytest.raises(RuntimeError, match=r"confine must be a pressure > 0 \(Pa\), got 0"):
         run_lmp("in.triaxial", str(workdir), variables={"params": PARAMS, "confine": 0}, log="tx_bad.log")
-    with pytest.raises(ValueError, match="given for kind triaxial and only for it"):
+    with pytest.raises(ValueError, match="applies to kinds triaxial and tension, not compression"):
         vt.run_test("compression", str(workdir / "prism_1.data"), PARAMS, str(workdir / "x"), confine=1e6)
     with pytest.raises(ValueError, match="confine must be a pressure > 0"):
         vt.run_test("triaxial", str(workdir / "prism_1.data"), PARAMS, str(workdir / "x"), confine=-1e6)
@@ -151,3 +151,17 @@ def test_crack_transmits_shear_as_walraven_reinhardt_once_its_faces_touch(workdi
     r = rows[5e-4][1]
     assert 0.5 < r["tau"] / r["tau_wr"] < 2.0
     assert rows[2e-4][1]["tau"] > r["tau"]
+
+
+def test_tension_under_a_lateral_pressure_starts_from_its_axial_preload(workdir):
+    """in.tension with 1 MPa on the two faces normal to x and the platens at rest: the clamped
+    platens hold the prism's length, so the pressure leaves an axial compression of order
+    nu p (an elastic prism: 0.2 MPa; measured 0.11 MPa); the biaxial runs of
+    doc/validation.md pull the prism apart from there."""
+    p = str(workdir / "prism_1.data")
+    with pytest.warns(UserWarning, match="stopped at its limit of 2000 steps"):
+        r = vt.run_test("tension", p, PARAMS, str(workdir / "t_lat"), rate=1e-12, confine=1e6,
+                        confine_faces="x", max_steps=2000)
+    s = r["curve"]["stress"][-1]
+    print("axial stress under 1 MPa on the x faces", s)
+    assert -0.5e6 < s < -0.05e6

@@ -37,3 +37,15 @@ def test_compare_takes_the_unconfined_strength_of_the_series():
     assert "| 4.0 MPa | 60.0 MPa |" in tx.table(rows)
     with pytest.raises(ValueError, match="needs the unconfined test"):
         tx.compare([_res(4e6, 60e6)])
+
+
+def test_kupfer_tension_falls_with_the_lateral_compression():
+    assert tx.kupfer_tension(3e6, 38e6, 0) == 3e6
+    assert tx.kupfer_tension(3e6, 38e6, 9.5e6) == pytest.approx(3e6 * 0.8)
+    with pytest.raises(ValueError, match="lateral compression >= 0"):
+        tx.kupfer_tension(3e6, 38e6, -1)
+    rows = tx.compare_tension([{"confine": 2e6, "peak": 3.6e6, "complete": True},
+                               {"confine": None, "peak": 3e6, "complete": True}], 40e6)
+    assert rows[1]["ratio_uniaxial"] == pytest.approx(1.2)
+    assert rows[1]["ratio_kupfer"] == pytest.approx(3.6 / (3 * 0.96))
+    assert "| 2.0 MPa | 3.60 MPa | 1.20 |" in tx.table_tension(rows)
