@@ -201,7 +201,6 @@ def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped",
         var["confine"] = confine
         var["confine_faces"] = confine_faces
     var.update(variables or {})
-    cwd = os.getcwd()
     lmp = open_script("in." + kind, var, out + ".log" if keep_log else "none")
     try:
         for name, expr in (("nlinks", "c_links[1]"), ("ntens", "c_links[4]"),
@@ -249,7 +248,6 @@ def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped",
         # flush the last break records
         lmp.command("run 100 pre no post no")
     finally:
-        os.chdir(cwd)
         lmp.close()
     cols = ["time", "strain", "stress", "eps_axial", "eps_lateral", "links", "broken_tension",
             "broken_shear", "w_fracture", "ke"]
