@@ -280,7 +280,8 @@ def calibration_specimens(a, reps):
         return f"seed {seeds[0]}"
     return (f"seeds {', '.join(seeds[:-1])} and {seeds[-1]}: the identification averages the "
             f"measured values of the {len(seeds)} packings; the calibration curves, failure "
-            f"records, quasi-static checks and Brazilian disc below are those of seed {a.seed[0]}")
+            f"records and quasi-static checks below are those of seed {a.seed[0]} (the Brazilian "
+            f"test: a disc of every seed)")
 
 
 def write_report(a, targets, name, data, reps, res, log):
@@ -320,9 +321,16 @@ def write_report(a, targets, name, data, reps, res, log):
             qs[(label, kind)] = r
             log(f"quasi-static {label} {kind}: peak {r['peak'] / 1e6:.3f} MPa (reference "
                 f"{base['peak'] / 1e6:.3f})")
-    disc, drep = _disc(wd, a.seed[0], a, a.program)
-    braz = vt.run_test("brazilian", disc, params, os.path.join(wd, "brazilian"))
-    log(f"brazilian: sigma_sp {braz['peak'] / 1e6:.3f} MPa")
+    # the Brazilian disc of every packing seed: one disc scatters with its packing
+    braz_seeds = list(dict.fromkeys(list(a.seed) + list(a.check_seeds or [])))
+    braz_all = []
+    for s in braz_seeds:
+        disc_s, drep_s = _disc(wd, s, a, a.program)
+        r = vt.run_test("brazilian", disc_s, params, os.path.join(wd, f"brazilian_{s}"))
+        braz_all.append((s, r, drep_s))
+        log(f"brazilian seed {s}: sigma_sp {r['peak'] / 1e6:.3f} MPa")
+    braz, drep = braz_all[0][1], braz_all[0][2]
+    braz_mean = float(np.mean([r["peak"] for _, r, _ in braz_all]))
     # figures
     vt.plot([c_cal] + [c["compression"] for c in checks] + [qs[("half rate", "compression")]],
             os.path.join(fig, pre + "compression.png"), "Uniaxial compression",
@@ -347,7 +355,8 @@ def write_report(a, targets, name, data, reps, res, log):
                       for c in checks],
            "quasi_static": {f"{k[0]} {k[1]}": {"peak": v["peak"], "Gf_links": v.get("Gf_links")}
                             for k, v in qs.items()},
-           "brazilian": {"sigma_sp": braz["peak"], "failure": braz.get("failure")},
+           "brazilian": {"sigma_sp": braz_mean, "per_seed": {str(sd): r["peak"] for sd, r, _ in braz_all},
+                         "strip_width": braz.get("pwidth"), "failure": braz.get("failure")},
            "specimen": rep, "specimens": [dict(r, seed=s) for s, r in zip(a.seed, reps)],
            "disc": drep}
     with open(os.path.join(a.report_dir, pre + "report.json"), "w") as f:
@@ -355,6 +364,18 @@ def write_report(a, targets, name, data, reps, res, log):
     _write_markdown(a, name, out, res, t_cal, c_cal, checks, qs, braz, os.path.join(a.report_dir, a.report_name), pre,
                     calibration_specimens(a, reps))
     log(f"wrote {os.path.join(a.report_dir, a.report_name)}")
+
+
+def _brazilian_line(a, out):
+    b = out["brazilian"]
+    per = ", ".join(f"{v / 1e6:.2f} (seed {k})" for k, v in b["per_seed"].items())
+    vals = np.array(list(b["per_seed"].values()))
+    strip = (f"two rigid loading strips {b['strip_width'] * 1e3:.0f} mm wide"
+             if b.get("strip_width") else "platens of the extreme DEs (no strip width)")
+    return (f"Disc {a.disc[0]:g} m x {a.disc[1]:g} m, {strip}: sigma_sp = 2P/(pi D t) = {per} MPa, "
+            f"mean {b['sigma_sp'] / 1e6:.3f} MPa (range {(vals.max() - vals.min()) / vals.mean() * 100:.0f} % of it); "
+            f"sigma_t / sigma_sp = {out['achieved']['sigma_t'] / b['sigma_sp']:.2f} "
+            "(CEB-FIP MC90: 0.9, fib MC2010 5.1.5.1: 1.0). The figure is the first seed's.")
 
 
 def _plot_elastic(res, path):
@@ -487,10 +508,7 @@ def _write_markdown(a, name, out, res, t_cal, c_cal, checks, qs, braz, path, pre
           "0.5 for isotropic orientations: splitting cracks parallel to the load) and spread "
           "over the height (axial standard deviation > 0.15 L; 0.29 for uniform).", "",
           "## Brazilian splitting", "",
-          f"Disc {a.disc[0]:g} m x {a.disc[1]:g} m, seed {a.seed[0]}: sigma_sp = 2P/(pi D t) = "
-          f"{braz['peak'] / 1e6:.3f} MPa; sigma_t / sigma_sp = "
-          f"{out['achieved']['sigma_t'] / braz['peak']:.2f} (CEB-FIP MC90: about 0.9; the flat "
-          f"platens load a strip, not a line).", "",
+          _brazilian_line(a, out), "",
           "## Figures", "", f"![compression](figures/{pre}compression.png)",
           f"![tension](figures/{pre}tension.png)", f"![brazilian](figures/{pre}brazilian.png)",
           f"![elastic fit](figures/{pre}elastic_fit.png)", f"![identification](figures/{pre}identification.png)", ""]

@@ -167,7 +167,7 @@ def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped",
     """Run one virtual test; return a dict with the curve and the analysis (see analyse).
 
     kind: compression, tension, brazilian or triaxial (compression under the lateral pressure
-    confine, Pa, in.triaxial; tension also takes one); confine_faces: xy (all four side faces)
+    confine, Pa, in.triaxial; tension also takes one, and a negative one: a lateral tension); confine_faces: xy (all four side faces)
     or x (the two normal to x: a biaxial state); data: generator data file; params: parameter file;
     out: output prefix (out.log, out.breaks, out.json). Stresses are positive in the loading
     sense (compression for compression and brazilian, tension for tension). A test ends when
@@ -182,9 +182,9 @@ def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped",
         raise ValueError(f"confine (the lateral pressure, Pa) applies to kinds triaxial and tension, not {kind}")
     if confine_faces not in ("xy", "x"):
         raise ValueError(f"confine_faces must be xy or x, got {confine_faces!r}")
-    if confine is not None and not confine > 0:
-        raise ValueError(f"confine must be a pressure > 0 (Pa), got {confine}; "
-                         "leave it out for the unconfined test")
+    if confine is not None and not (confine > 0 or (kind == "tension" and confine < 0)):
+        raise ValueError(f"confine must be a pressure > 0 (Pa) (for kind tension also < 0: a lateral "
+                         f"tension), got {confine}; leave it out for the unconfined test")
     d = DEFAULTS[kind]
     rate = d["rate"] if rate is None else rate
     stop = d["stop"] if stop is None else stop
@@ -224,6 +224,8 @@ def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped",
         peak, steps, first, complete = 0.0, 0, True, False
         gap0 = lmp.extract_variable("gap0")
         area = lmp.extract_variable("area")
+        # brazilian: the loading strips' width (0: the extreme DEs, no defined width)
+        pwidth = float(lmp.extract_variable("pwidth")) if kind == "brazilian" else None
         while (max_steps is None or steps < max_steps) and (not rows or rows[-1][0] < t_max):
             lmp.command(f"run {chunk}" + ("" if first else " pre no post no"))
             first = False
@@ -256,7 +258,7 @@ def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped",
            "rate": rate, "damping": damping, "lateral": lateral, "steps": steps, "confine": confine,
            "confine_faces": confine_faces if confine is not None else None,
            "gap0": gap0, "area": area, "n_des": int(len(x0)), "n_gauge": int(gauge.sum()),
-           "curve": {c: arr[:, i].tolist() for i, c in enumerate(cols)},
+           "pwidth": pwidth, "curve": {c: arr[:, i].tolist() for i, c in enumerate(cols)},
            "stopped_at": float(arr[-1, 2] / peak) if peak > 0 else None, "complete": complete}
     res["limit"] = (f"{max_steps} steps" if max_steps is not None else
                     f"a loading strain of {d['max_strain']:g} ({steps} steps)")

@@ -92,6 +92,33 @@ def test_the_default_limit_holds_at_half_the_de_size(workdir):
     assert r2["peak"] == pytest.approx(r1["peak"], rel=0.05)
 
 
+def test_loading_strips_make_the_splitting_stress_repeatable(workdir):
+    """The disc is loaded through two rigid strips D/6 wide (ASTM C496's ratio): the platen DEs
+    lie within half that width of the vertical diameter, and three packings split within 15 %
+    of their mean (measured for C30/37: 6.07-6.28 MPa, 3 %). Without a strip width the platens
+    are the few extreme DEs, as few as one, and the same three packings gave 3.03, 4.96 and
+    5.64 MPa (56 %): a point load of random width, which fails locally under it."""
+    peaks = []
+    for seed in (1, 2, 3):
+        d = workdir / f"disc_{seed}.data"
+        if not d.exists():
+            generate(str(d), "cylinder", (0.3, 0.1), rmin=0.007, rmax=0.014, seed=seed,
+                     gamma=1.35, program=PROG)
+        r = vt.run_test("brazilian", str(d), PARAMS, str(workdir / f"b_strip{seed}"))
+        assert r["complete"]
+        assert r["pwidth"] == pytest.approx(0.3 / 6, rel=0.05)
+        peaks.append(r["peak"])
+    mean = sum(peaks) / 3
+    assert (max(peaks) - min(peaks)) / mean < 0.15
+    log = run_lmp("in.brazilian", str(workdir), variables={"params": PARAMS, "steps": 0},
+                  log="b_groups.log")
+    n_top = int(log.split(" atoms in group top")[0].split()[-1])
+    assert 5 <= n_top <= 30          # a strip 2.5 DE diameters wide, one DE deep, 5 DEs thick
+    with pytest.raises(RuntimeError, match=r"pwidth must be >= 0 \(m\), got -0.01"):
+        run_lmp("in.brazilian", str(workdir), variables={"params": PARAMS, "pwidth": -0.01},
+                log="b_bad.log")
+
+
 def test_lateral_pressure_gives_the_elastic_lateral_strain(workdir):
     """in.triaxial with the platens at rest: 2 MPa on the side faces compress the gauge region
     laterally as an elastic prism with the platens' axial restraint would, eps_lat =

@@ -174,6 +174,17 @@ def test_report_header_lists_every_calibration_seed():
     assert calibration_specimens(a, [{"n": 1776}]) == "seed 1 (1776 DEs)"
 
 
+def test_report_gives_the_brazilian_of_every_seed_and_their_mean():
+    import types
+    from demconcrete.calibrate import _brazilian_line
+    a = types.SimpleNamespace(disc=(0.3, 0.1))
+    out = {"brazilian": {"sigma_sp": 6.0e6, "per_seed": {"1": 5.7e6, "3": 6.3e6}, "strip_width": 0.05},
+           "achieved": {"sigma_t": 3.0e6}}
+    txt = _brazilian_line(a, out)
+    assert "strips 50 mm wide" in txt and "5.70 (seed 1), 6.30 (seed 3) MPa" in txt
+    assert "mean 6.000 MPa (range 10 % of it); sigma_t / sigma_sp = 0.50" in txt
+
+
 def test_a_crack_energy_below_zero_stops_the_identification_with_the_values():
     # the twin's link work more than twice the prism's: the intercept is negative, and the
     # residuals (logarithms) cannot take it; the message names both link works and the way out
