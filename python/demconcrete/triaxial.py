@@ -21,7 +21,9 @@ With --load tension --faces x the series is one of direct tension under a latera
 sigma_2 on the two faces normal to x (a biaxial tension-compression state), against Kupfer,
 Hilsdorf and Ruesch (1969), "Behavior of concrete under biaxial stresses", ACI Journal 66(8)
 656-666, whose tensile strength falls about linearly with the compression:
-f_t(sigma_2) = f_t (1 - 0.8 sigma_2 / f_c) (--fc: the concrete's compressive strength)."""
+f_t(sigma_2) = f_t (1 - 0.8 sigma_2 / f_c) (--fc: the concrete's compressive strength). A
+negative --confine is a lateral tension (biaxial tension with --faces x), where Kupfer et al.
+found the strength independent of the second tension: f_t."""
 import json
 import os
 
@@ -45,9 +47,11 @@ def richart_confined_strength(fc, sigma3, k=RICHART_K):
 
 
 def kupfer_tension(ft, fc, sigma2):
-    """Kupfer et al. (1969): the tensile strength under a lateral compression sigma2 >= 0."""
+    """Kupfer et al. (1969): the tensile strength under a lateral stress sigma2 (> 0 a
+    compression, < 0 a tension): it falls about linearly with a compression and is the
+    uniaxial f_t whatever the second tension (biaxial tension)."""
     if sigma2 < 0:
-        raise ValueError(f"sigma2 is a lateral compression >= 0, got {sigma2}")
+        return ft
     return ft * (1.0 - 0.8 * sigma2 / fc)
 
 
@@ -72,7 +76,7 @@ def compare_tension(results, fc):
 
 
 def table_tension(rows):
-    lines = ["| sigma_2 (compression) | f_t (DEM) | DEM / uniaxial | Kupfer et al. | DEM / Kupfer |",
+    lines = ["| sigma_2 (> 0 compression) | f_t (DEM) | DEM / uniaxial | Kupfer et al. | DEM / Kupfer |",
              "| --- | --- | --- | --- | --- |"]
     for r in rows:
         lines.append(f"| {r['sigma2'] / 1e6:.1f} MPa | {r['ft'] / 1e6:.2f} MPa | {r['ratio_uniaxial']:.2f} | "
@@ -117,8 +121,9 @@ def run_series(data, params, confine, workdir, rate=None, load="compression", fa
     os.makedirs(workdir, exist_ok=True)
     res = []
     for s3 in confine:
-        if s3 < 0:
-            raise ValueError(f"--confine takes pressures >= 0 (Pa), got {s3}")
+        if s3 < 0 and load != "tension":
+            raise ValueError(f"--confine takes pressures >= 0 (Pa) (< 0, a lateral tension, with "
+                             f"--load tension only), got {s3}")
         out = os.path.join(workdir, f"{load}_{faces}_{s3:g}")
         if load == "tension":
             res.append(vt.run_test("tension", data, params, out, rate=rate, stop=0.5 if s3 else None,
@@ -131,6 +136,13 @@ def run_series(data, params, confine, workdir, rate=None, load="compression", fa
     return res
 
 
+def _negative_number(t):
+    try:
+        return t.startswith("-") and float(t) < 0
+    except ValueError:
+        return False
+
+
 def main(argv=None):
     import argparse
     p = argparse.ArgumentParser(prog="python3 -m demconcrete.triaxial",
@@ -138,7 +150,8 @@ def main(argv=None):
     p.add_argument("--data", required=True, help="specimen data file (a prism of make_specimen.sh)")
     p.add_argument("--params", required=True, help="parameter file of the concrete")
     p.add_argument("--confine", type=float, nargs="+", required=True,
-                   help="lateral pressures (Pa); 0, the unconfined test, is added if missing")
+                   help="lateral pressures (Pa); 0, the unconfined test, is added if missing; "
+                        "with --load tension < 0 is a lateral tension")
     p.add_argument("--rate", type=float, help="axial strain rate (1/s), default that of the virtual tests")
     p.add_argument("--load", choices=("compression", "tension"), default="compression",
                    help="the axial load under the lateral pressure")
@@ -147,7 +160,10 @@ def main(argv=None):
     p.add_argument("--fc", type=float, help="compressive strength (Pa) for Kupfer's relation (--load tension)")
     p.add_argument("--workdir", default="triaxial")
     p.add_argument("--out", default="triaxial.json")
-    a = p.parse_args(argv)
+    import sys
+    # a lateral tension is a negative pressure: argparse would take "-5e5" for an option
+    a = p.parse_args([" " + t if _negative_number(t) else t
+                      for t in (sys.argv[1:] if argv is None else argv)])
     if a.load == "tension" and not (a.fc and a.fc > 1e6):
         p.error("--load tension needs --fc, the compressive strength in Pa (C30/37: 38e6)")
     confine = sorted(set([0.0] + a.confine))

@@ -180,15 +180,17 @@ def test_crack_transmits_shear_as_walraven_reinhardt_once_its_faces_touch(workdi
     assert rows[2e-4][1]["tau"] > r["tau"]
 
 
-def test_tension_under_a_lateral_pressure_starts_from_its_axial_preload(workdir):
+@pytest.mark.parametrize("p", [1e6, -1e6])
+def test_tension_under_a_lateral_pressure_starts_from_its_axial_preload(workdir, p):
     """in.tension with 1 MPa on the two faces normal to x and the platens at rest: the clamped
     platens hold the prism's length, so the pressure leaves an axial compression of order
-    nu p (an elastic prism: 0.2 MPa; measured 0.11 MPa); the biaxial runs of
-    doc/validation.md pull the prism apart from there."""
-    p = str(workdir / "prism_1.data")
+    nu p (an elastic prism: 0.2 MPa; measured 0.11 MPa), and a lateral tension of 1 MPa
+    (confine -1e6) an axial tension of the same size; the biaxial runs of doc/validation.md
+    pull the prism apart from there."""
+    path = str(workdir / "prism_1.data")
     with pytest.warns(UserWarning, match="stopped at its limit of 2000 steps"):
-        r = vt.run_test("tension", p, PARAMS, str(workdir / "t_lat"), rate=1e-12, confine=1e6,
+        r = vt.run_test("tension", path, PARAMS, str(workdir / f"t_lat{p:g}"), rate=1e-12, confine=p,
                         confine_faces="x", max_steps=2000)
     s = r["curve"]["stress"][-1]
-    print("axial stress under 1 MPa on the x faces", s)
-    assert -0.5e6 < s < -0.05e6
+    print("axial stress under", p, "Pa on the x faces", s)
+    assert 0.05 * p < -s < 0.5 * p if p > 0 else 0.05 * -p < s < 0.5 * -p

@@ -42,10 +42,28 @@ def test_compare_takes_the_unconfined_strength_of_the_series():
 def test_kupfer_tension_falls_with_the_lateral_compression():
     assert tx.kupfer_tension(3e6, 38e6, 0) == 3e6
     assert tx.kupfer_tension(3e6, 38e6, 9.5e6) == pytest.approx(3e6 * 0.8)
-    with pytest.raises(ValueError, match="lateral compression >= 0"):
-        tx.kupfer_tension(3e6, 38e6, -1)
+    # biaxial tension: the uniaxial strength whatever the second tension
+    assert tx.kupfer_tension(3e6, 38e6, -1.5e6) == 3e6
     rows = tx.compare_tension([{"confine": 2e6, "peak": 3.6e6, "complete": True},
                                {"confine": None, "peak": 3e6, "complete": True}], 40e6)
     assert rows[1]["ratio_uniaxial"] == pytest.approx(1.2)
     assert rows[1]["ratio_kupfer"] == pytest.approx(3.6 / (3 * 0.96))
     assert "| 2.0 MPa | 3.60 MPa | 1.20 |" in tx.table_tension(rows)
+
+
+def test_cli_takes_a_lateral_tension_as_a_negative_pressure(monkeypatch, tmp_path):
+    """--confine -5e5 (argparse alone would read it as an option) reaches the series as a
+    lateral tension with --load tension, and is refused for the confined compression."""
+    seen, real = {}, tx.run_series
+
+    def fake(data, params, confine, workdir, rate, load, faces):
+        seen.update(confine=confine, load=load)
+        return [{"confine": c or None, "peak": 3e6 - 0.5 * max(-c, 0), "complete": True} for c in confine]
+
+    monkeypatch.setattr(tx, "run_series", fake)
+    rows = tx.main(["--data", "d", "--params", "p", "--load", "tension", "--faces", "x",
+                    "--confine", "-5e5", "-1e6", "--fc", "38e6", "--out", str(tmp_path / "t.json")])
+    assert seen["confine"] == [-1e6, -5e5, 0.0]
+    assert rows[0]["ratio_kupfer"] == pytest.approx(2.5 / 3)
+    with pytest.raises(ValueError, match="with --load tension only"):
+        real("d", "p", [-1e6], str(tmp_path / "w"))
