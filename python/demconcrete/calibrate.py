@@ -199,6 +199,9 @@ def main(argv=None):
     ap.add_argument("--name", default=None, help="name of the concrete in the file header")
     ap.add_argument("--report-dir", help="write the report (report.md, report.json, figures)")
     ap.add_argument("--report-name", default="report.md", help="file name of the report (figures get its stem as prefix)")
+    ap.add_argument("--brazilian-only", action="store_true",
+                    help="run only the Brazilian tests of the parameter file --out (its seeds and "
+                         "check seeds, its packing arguments) and update them in the existing report")
     ap.add_argument("--check-seeds", type=int, nargs="*", default=[2])
     ap.add_argument("--program", help="dem_specimen binary")
     ap.add_argument("--gf-measure", choices=("prism", "crack"), default="prism",
@@ -229,6 +232,8 @@ def main(argv=None):
     def log(s):
         print(f"[{time.time() - t0:6.0f} s] {s}", flush=True)
 
+    if a.brazilian_only:
+        return _brazilian_only(a, log)
     if a.data:
         data, rep, reps = a.data, None, []
     else:
@@ -321,16 +326,8 @@ def write_report(a, targets, name, data, reps, res, log):
             qs[(label, kind)] = r
             log(f"quasi-static {label} {kind}: peak {r['peak'] / 1e6:.3f} MPa (reference "
                 f"{base['peak'] / 1e6:.3f})")
-    # the Brazilian disc of every packing seed: one disc scatters with its packing
-    braz_seeds = list(dict.fromkeys(list(a.seed) + list(a.check_seeds or [])))
-    braz_all = []
-    for s in braz_seeds:
-        disc_s, drep_s = _disc(wd, s, a, a.program)
-        r = vt.run_test("brazilian", disc_s, params, os.path.join(wd, f"brazilian_{s}"))
-        braz_all.append((s, r, drep_s))
-        log(f"brazilian seed {s}: sigma_sp {r['peak'] / 1e6:.3f} MPa")
+    braz_all = _brazilian_discs(a, params, wd, log)
     braz, drep = braz_all[0][1], braz_all[0][2]
-    braz_mean = float(np.mean([r["peak"] for _, r, _ in braz_all]))
     # figures
     vt.plot([c_cal] + [c["compression"] for c in checks] + [qs[("half rate", "compression")]],
             os.path.join(fig, pre + "compression.png"), "Uniaxial compression",
@@ -355,8 +352,7 @@ def write_report(a, targets, name, data, reps, res, log):
                       for c in checks],
            "quasi_static": {f"{k[0]} {k[1]}": {"peak": v["peak"], "Gf_links": v.get("Gf_links")}
                             for k, v in qs.items()},
-           "brazilian": {"sigma_sp": braz_mean, "per_seed": {str(sd): r["peak"] for sd, r, _ in braz_all},
-                         "strip_width": braz.get("pwidth"), "failure": braz.get("failure")},
+           "brazilian": _brazilian_summary(braz_all),
            "specimen": rep, "specimens": [dict(r, seed=s) for s, r in zip(a.seed, reps)],
            "disc": drep}
     with open(os.path.join(a.report_dir, pre + "report.json"), "w") as f:
@@ -364,6 +360,55 @@ def write_report(a, targets, name, data, reps, res, log):
     _write_markdown(a, name, out, res, t_cal, c_cal, checks, qs, braz, os.path.join(a.report_dir, a.report_name), pre,
                     calibration_specimens(a, reps))
     log(f"wrote {os.path.join(a.report_dir, a.report_name)}")
+
+
+def _brazilian_discs(a, params, wd, log):
+    """(seed, result, disc report) of the Brazilian disc of every packing seed (calibration
+    and check seeds): one disc scatters with its packing."""
+    out = []
+    for s in dict.fromkeys(list(a.seed) + list(a.check_seeds or [])):
+        disc, drep = _disc(wd, s, a, a.program)
+        r = vt.run_test("brazilian", disc, params, os.path.join(wd, f"brazilian_{s}"))
+        out.append((s, r, drep))
+        log(f"brazilian seed {s}: sigma_sp {r['peak'] / 1e6:.3f} MPa")
+    return out
+
+
+def _brazilian_summary(braz_all):
+    first = braz_all[0][1]
+    return {"sigma_sp": float(np.mean([r["peak"] for _, r, _ in braz_all])),
+            "per_seed": {str(sd): r["peak"] for sd, r, _ in braz_all},
+            "strip_width": first.get("pwidth"), "failure": first.get("failure")}
+
+
+def _brazilian_only(a, log):
+    """--brazilian-only: the Brazilian tests of an existing report's parameter file (--out),
+    its section, figure and json entry replaced; nothing identified again."""
+    if not os.path.isfile(a.out):
+        sys.exit(f"calibrate: --brazilian-only needs the parameter file --out, {a.out} does not exist")
+    pre = os.path.splitext(a.report_name)[0] + "_"
+    md, js = os.path.join(a.report_dir, a.report_name), os.path.join(a.report_dir, pre + "report.json")
+    for f in (md, js):
+        if not os.path.isfile(f):
+            sys.exit(f"calibrate: --brazilian-only updates an existing report, {f} does not exist")
+    braz_all = _brazilian_discs(a, a.out, a.workdir, log)
+    with open(js) as f:
+        out = json.load(f)
+    out["brazilian"] = _brazilian_summary(braz_all)
+    with open(js, "w") as f:
+        json.dump(out, f, indent=1, default=str)
+    text = open(md).read()
+    i = text.index("## Brazilian splitting")
+    j = text.index("## ", i + 3)
+    text = text[:i] + "## Brazilian splitting\n\n" + _brazilian_line(a, out) + "\n\n" + text[j:]
+    text = text.replace("records, quasi-static checks and Brazilian disc below are those of seed",
+                        "records and quasi-static checks below are those of seed", 1)
+    text = text.replace(f"those of seed {a.seed[0]};", f"those of seed {a.seed[0]} (the Brazilian test: "
+                        "a disc of every seed);", 1)
+    with open(md, "w") as f:
+        f.write(text)
+    vt.plot(braz_all[0][1], os.path.join(a.report_dir, "figures", pre + "brazilian.png"), "Brazilian splitting")
+    log(f"updated the Brazilian section of {md}")
 
 
 def _brazilian_line(a, out):

@@ -185,6 +185,17 @@ def test_report_gives_the_brazilian_of_every_seed_and_their_mean():
     assert "mean 6.000 MPa (range 10 % of it); sigma_t / sigma_sp = 0.50" in txt
 
 
+def test_brazilian_only_needs_the_parameter_file_and_the_report(tmp_path):
+    from demconcrete import calibrate
+    args = ["--fck", "30", "--workdir", str(tmp_path / "w"), "--report-dir", str(tmp_path),
+            "--report-name", "r.md", "--brazilian-only"]
+    with pytest.raises(SystemExit, match="needs the parameter file --out, .*nope.in does not exist"):
+        calibrate.main(args + ["--out", str(tmp_path / "nope.in")])
+    (tmp_path / "p.in").write_text("# a set\n")
+    with pytest.raises(SystemExit, match="updates an existing report, .*r.md does not exist"):
+        calibrate.main(args + ["--out", str(tmp_path / "p.in")])
+
+
 def test_a_crack_energy_below_zero_stops_the_identification_with_the_values():
     # the twin's link work more than twice the prism's: the intercept is negative, and the
     # residuals (logarithms) cannot take it; the message names both link works and the way out
