@@ -23,7 +23,9 @@ Hilsdorf and Ruesch (1969), "Behavior of concrete under biaxial stresses", ACI J
 656-666, whose tensile strength falls about linearly with the compression:
 f_t(sigma_2) = f_t (1 - 0.8 sigma_2 / f_c) (--fc: the concrete's compressive strength). A
 negative --confine is a lateral tension (biaxial tension with --faces x), where Kupfer et al.
-found the strength independent of the second tension: f_t."""
+found the strength independent of the second tension: f_t. Compression with --faces x (the
+pressure on two faces, biaxial compression) is compared with Kupfer and Gerstle's (1973)
+envelope instead of the triaxial relations."""
 import json
 import os
 
@@ -53,6 +55,28 @@ def kupfer_tension(ft, fc, sigma2):
     if sigma2 < 0:
         return ft
     return ft * (1.0 - 0.8 * sigma2 / fc)
+
+
+def kupfer_biaxial_compression(fc, sigma2):
+    """Kupfer and Gerstle (1973), J. Eng. Mech. Div. ASCE 99(EM4) 853-866: the compressive
+    strength sigma_1 under a lateral compression sigma2 on two faces (biaxial compression),
+    sigma_1 = f_c (1 + 3.65 a) / (1 + a)^2 with a = sigma2 / sigma_1 <= 1, solved by bisection
+    (the envelope peaks at 1.26 f_c, a = 0.45; sigma_1 >= max(f_c, sigma2))."""
+    if sigma2 < 0:
+        raise ValueError(f"sigma2 is a lateral compression >= 0, got {sigma2}")
+
+    def g(s1):
+        a = sigma2 / s1
+        return s1 - fc * (1 + 3.65 * a) / (1 + a) ** 2
+
+    lo, hi = max(fc, sigma2), 2.0 * fc
+    if g(lo) > 0:
+        raise ValueError(f"sigma2 = {sigma2:g} Pa exceeds the strength it would give: the relation "
+                         "holds for sigma2 <= sigma_1")
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if g(mid) < 0 else (lo, mid)
+    return 0.5 * (lo + hi)
 
 
 def _by_pressure(results, what):
@@ -97,6 +121,28 @@ def compare(results):
                      "ec2": e2, "richart": ri, "ratio_ec2": r["peak"] / e2,
                      "ratio_richart": r["peak"] / ri})
     return rows
+
+
+def compare_biaxial(results):
+    """Rows {'sigma2', 'sigma1', 'complete', 'kupfer', 'ratio_kupfer'} of compression results
+    with the pressure on two faces (one unconfined: its f_c is the relation's)."""
+    fc, series = _by_pressure(results, "the relation takes its f_c")
+    rows = []
+    for s2, r in series:
+        k = kupfer_biaxial_compression(fc, s2)
+        rows.append({"sigma2": s2, "sigma1": r["peak"], "complete": r["complete"], "kupfer": k,
+                     "ratio_kupfer": r["peak"] / k})
+    return rows
+
+
+def table_biaxial(rows):
+    lines = ["| sigma_2 (two faces) | sigma_1 (DEM) | Kupfer and Gerstle | DEM / Kupfer |",
+             "| --- | --- | --- | --- |"]
+    for r in rows:
+        mark = "" if r["complete"] else " (not past its peak)"
+        lines.append(f"| {r['sigma2'] / 1e6:.1f} MPa | {r['sigma1'] / 1e6:.1f} MPa{mark} | "
+                     f"{r['kupfer'] / 1e6:.1f} MPa | {r['ratio_kupfer']:.2f} |")
+    return "\n".join(lines)
 
 
 def table(rows):
@@ -171,6 +217,9 @@ def main(argv=None):
     if a.load == "tension":
         rows = compare_tension(res, a.fc)
         print(table_tension(rows))
+    elif a.faces == "x":
+        rows = compare_biaxial(res)
+        print(table_biaxial(rows))
     else:
         rows = compare(res)
         print(table(rows))

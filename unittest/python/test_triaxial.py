@@ -67,3 +67,20 @@ def test_cli_takes_a_lateral_tension_as_a_negative_pressure(monkeypatch, tmp_pat
     assert rows[0]["ratio_kupfer"] == pytest.approx(2.5 / 3)
     with pytest.raises(ValueError, match="with --load tension only"):
         real("d", "p", [-1e6], str(tmp_path / "w"))
+
+
+def test_kupfer_gerstle_biaxial_compression():
+    """sigma_1 = f_c (1 + 3.65 a) / (1 + a)^2, a = sigma_2 / sigma_1: f_c unconfined, 1.1625 f_c
+    at equal biaxial compression (a = 1), and the series' rows against it."""
+    fc = 37.5e6
+    assert tx.kupfer_biaxial_compression(fc, 0) == pytest.approx(fc)
+    s = tx.kupfer_biaxial_compression(fc, 1.1625 * fc * 0.999)
+    assert s == pytest.approx(1.1625 * fc, rel=2e-3)
+    s4 = tx.kupfer_biaxial_compression(fc, 4e6)
+    a = 4e6 / s4
+    assert s4 == pytest.approx(fc * (1 + 3.65 * a) / (1 + a) ** 2, rel=1e-9)
+    with pytest.raises(ValueError, match="exceeds the strength"):
+        tx.kupfer_biaxial_compression(fc, 2 * fc)
+    rows = tx.compare_biaxial([_res(None, fc), _res(4e6, 43.2e6)])
+    assert rows[1]["ratio_kupfer"] == pytest.approx(43.2e6 / s4)
+    assert "| 4.0 MPa | 43.2 MPa |" in tx.table_biaxial(rows)
