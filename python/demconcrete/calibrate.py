@@ -276,6 +276,10 @@ def main(argv=None):
     return 0 if res["converged"] else 1
 
 
+# the report header's note that the Brazilian test, unlike the curves, has a disc per seed
+BRAZILIAN_SEEDS = "(the Brazilian test: a disc of every seed)"
+
+
 def calibration_specimens(a, reps):
     """The calibration packings for the report header: every seed with its DE count."""
     if a.data:
@@ -285,8 +289,7 @@ def calibration_specimens(a, reps):
         return f"seed {seeds[0]}"
     return (f"seeds {', '.join(seeds[:-1])} and {seeds[-1]}: the identification averages the "
             f"measured values of the {len(seeds)} packings; the calibration curves, failure "
-            f"records and quasi-static checks below are those of seed {a.seed[0]} (the Brazilian "
-            f"test: a disc of every seed)")
+            f"records and quasi-static checks below are those of seed {a.seed[0]} {BRAZILIAN_SEEDS}")
 
 
 def write_report(a, targets, name, data, reps, res, log):
@@ -401,10 +404,9 @@ def _brazilian_only(a, log):
     i = text.index("## Brazilian splitting")
     j = text.index("## ", i + 3)
     text = text[:i] + "## Brazilian splitting\n\n" + _brazilian_line(a, out) + "\n\n" + text[j:]
-    text = text.replace("records, quasi-static checks and Brazilian disc below are those of seed",
-                        "records and quasi-static checks below are those of seed", 1)
-    text = text.replace(f"those of seed {a.seed[0]};", f"those of seed {a.seed[0]} (the Brazilian test: "
-                        "a disc of every seed);", 1)
+    # a report written before the Brazilian test had a disc per seed says it has one
+    text = text.replace(f"records, quasi-static checks and Brazilian disc below are those of seed {a.seed[0]};",
+                        f"records and quasi-static checks below are those of seed {a.seed[0]} {BRAZILIAN_SEEDS};", 1)
     with open(md, "w") as f:
         f.write(text)
     vt.plot(braz_all[0][1], os.path.join(a.report_dir, "figures", pre + "brazilian.png"), "Brazilian splitting")

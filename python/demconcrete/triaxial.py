@@ -28,6 +28,7 @@ pressure on two faces, biaxial compression) is compared with Kupfer and Gerstle'
 envelope instead of the triaxial relations."""
 import json
 import os
+import sys
 
 RICHART_K = 4.1
 
@@ -206,7 +207,6 @@ def main(argv=None):
     p.add_argument("--fc", type=float, help="compressive strength (Pa) for Kupfer's relation (--load tension)")
     p.add_argument("--workdir", default="triaxial")
     p.add_argument("--out", default="triaxial.json")
-    import sys
     # a lateral tension is a negative pressure: argparse would take "-5e5" for an option
     a = p.parse_args([" " + t if _negative_number(t) else t
                       for t in (sys.argv[1:] if argv is None else argv)])

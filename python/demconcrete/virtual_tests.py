@@ -168,9 +168,10 @@ def run_test(kind, data, params, out, rate=None, damping=0.3, lateral="clamped",
 
     kind: compression, tension, brazilian or triaxial (compression under the lateral pressure
     confine, Pa, in.triaxial; tension also takes one, and a negative one, a lateral tension);
-    confine_faces: xy (all four side faces) or x (the two normal to x: a biaxial state); data: generator data file; params: parameter file;
-    out: output prefix (out.log, out.breaks, out.json). Stresses are positive in the loading
-    sense (compression for compression and brazilian, tension for tension). A test ends when
+    confine_faces: xy (all four side faces) or x (the two normal to x: a biaxial state);
+    data: generator data file; params: parameter file; out: output prefix (out.log,
+    out.breaks, out.json). Stresses are positive in the loading sense (compression for
+    compression and brazilian, tension for tension). A test ends when
     the stress has fallen below stop x peak, or at max_steps steps if given, else at the
     loading strain DEFAULTS[kind]["max_strain"] (whatever the rate and the DE size); one
     that ends at its limit is marked not complete, with a warning."""
