@@ -117,6 +117,9 @@ def test_loading_strips_make_the_splitting_stress_repeatable(workdir):
     with pytest.raises(RuntimeError, match=r"pwidth must be >= 0 \(m\), got -0.01"):
         run_lmp("in.brazilian", str(workdir), variables={"params": PARAMS, "pwidth": -0.01},
                 log="b_bad.log")
+    with pytest.raises(RuntimeError, match=r"pwidth \(a loading strip along x\) is for axis y only"):
+        run_lmp("in.compression", str(workdir), variables={"params": PARAMS, "pwidth": 0.05,
+                                                           "steps": 0}, log="c_bad.log")
 
 
 def test_lateral_pressure_gives_the_elastic_lateral_strain(workdir):
