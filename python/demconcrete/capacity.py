@@ -6,11 +6,14 @@ partial factors), for comparison with a quasi-static DEM test (examples/validati
   criterion (Muttoni 2008, ACI Struct. J. 105(4):440-450) and the load-rotation relation of its
   Level of Approximation II;
 - flexure by the yield-line method: a square slab simply supported on four edges (corners held
-  down) under a central c x c patch, and a one-way slab under a line load at midspan;
+  down) under a central c x c patch, and a one-way slab under a line load at midspan, with the
+  plastic moment of the whole section (both meshes, strain compatibility: in a thin slab the
+  upper mesh lies below the neutral axis and yields in tension too);
 - one-way shear: EN 1992-1-1 6.2.2 (eq. 6.2a).
 
 SI units throughout (Pa, m, N). Moments per unit width with the EN 1992-1-1 rectangular stress
-block (lambda 0.8, eta 1): m = a_s f_y (d - a_s f_y / (2 f_c))."""
+block (lambda 0.8, eta 1, eps_cu3 3.5e-3): one layer m = a_s f_y (d - a_s f_y / (2 f_c)). The
+punching formulas take the bottom (tension) mesh alone, as the codes define rho_l and m_R."""
 import math
 import os
 from dataclasses import dataclass, field, asdict
@@ -18,7 +21,11 @@ from dataclasses import dataclass, field, asdict
 
 @dataclass
 class Slab:
-    """A slab with one orthogonal bottom mesh (x and y bars at depths dx, dy) on a square span."""
+    """A slab with an orthogonal bottom mesh (x and y bars at effective depths dx, dy) and an
+    orthogonal top mesh (bars at depths top_dx, top_dy below the top face) on a square span.
+    The defaults are the slab of examples/slab-impact: 12 mm bars every 0.25 m, bottom x bars
+    24 mm above the bottom face and y bars 16 mm above them, the top mesh mirrored (x bars 24 mm,
+    y bars 40 mm below the top face; make_specimen.sh)."""
     span: float = 0.9            # clear span between the support lines (m)
     thickness: float = 0.1
     fc: float = 38e6             # mean cylinder strength f_cm
@@ -28,6 +35,10 @@ class Slab:
     asy: float = 4.524e-4
     dx: float = 0.076            # effective depth of the x bars (m)
     dy: float = 0.060
+    top_asx: float = 4.524e-4    # top steel area per unit width (m2/m); 0: no top mesh
+    top_asy: float = 4.524e-4
+    top_dx: float = 0.024        # depth of the top x bars below the top face (m)
+    top_dy: float = 0.040
     dg: float = 0.016            # maximum aggregate size (MC2010 k_dg)
 
     @property
@@ -48,18 +59,65 @@ def moment_capacity(as_, d, fy, fc):
     return as_ * fy * (d - 0.5 * a)
 
 
+def section_moment(layers, fy, fc, Es=200e9, eps_cu=3.5e-3):
+    """Plastic moment per unit width (N m / m) of a section with several bar layers
+    [(a_s, depth from the compression face), ...] by strain compatibility at the concrete's
+    ultimate strain eps_cu: rectangular block f_c over 0.8 x, elastic-plastic bars
+    (sigma = E_s eps, |sigma| <= f_y; a layer above the neutral axis works in compression).
+    The neutral axis depth x balances the block against the bars (bisection). Returns (m, x)."""
+    layers = [(a, d) for a, d in layers if a > 0.0]
+
+    def stress(d, x):
+        return max(-fy, min(fy, Es * eps_cu * (d - x) / x))
+
+    def unbalance(x):              # the bars' net tension minus the block's compression
+        return sum(a * stress(d, x) for a, d in layers) - 0.8 * x * fc
+
+    # at x = the deepest layer's depth every bar is compressed or unstrained, so the root lies
+    # below it; an over-reinforced section has its bars elastic there (not an error)
+    lo, hi = 0.0, max(d for _, d in layers)
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if unbalance(mid) > 0.0 else (lo, mid)
+    x = 0.5 * (lo + hi)     # unbalance > 0 near x = 0 (the bars' strains grow without bound)
+    m = sum(a * stress(d, x) * (d - 0.4 * x) for a, d in layers)    # about the block's centroid
+    return m, x
+
+
+def sagging_moments(s: Slab):
+    """The slab's plastic sagging moments (m_x, m_y) per unit width of both meshes, the depths
+    measured from the compressed top face."""
+    mx = section_moment([(s.asx, s.dx), (s.top_asx, s.top_dx)], s.fy, s.fc, s.Es)[0]
+    my = section_moment([(s.asy, s.dy), (s.top_asy, s.top_dy)], s.fy, s.fc, s.Es)[0]
+    return mx, my
+
+
+def _patch_mechanism(mx, my, span, c):
+    """The diagonal mechanism of a square slab simply supported on its four edges, corners
+    held down, under a central c x c patch: internal work 4 (m_x + m_y) delta; the patch moves
+    by the pyramid's mean deflection over it, delta (1 - 2c / (3L))."""
+    return 4.0 * (mx + my) / (1.0 - 2.0 * c / (3.0 * span))
+
+
 def yield_line_patch(s: Slab, c):
-    """Central c x c patch on a square slab simply supported on its four edges, corners held
-    down: the diagonal mechanism. Internal work 4 (m_x + m_y) delta; the patch moves by the
-    pyramid's mean deflection over it, delta (1 - 2c / (3L))."""
+    """Central c x c patch, four edges simply supported (corners held down), with the plastic
+    moments of the whole section (sagging_moments)."""
+    return _patch_mechanism(*sagging_moments(s), s.span, c)
+
+
+def yield_line_oneway(s: Slab, width=1.0, strip=0.0):
+    """One-way slab spanning along x, loaded across its width at midspan over a strip of width
+    `strip` (0: a line load): the midspan hinge gives P = 4 M / (L - strip / 2), M the plastic
+    moment of the whole section (the strip moves by its mean deflection, 1 - strip / (2 L))."""
+    return 4.0 * sagging_moments(s)[0] * width / (s.span - 0.5 * strip)
+
+
+def flexure_bottom_mesh(s: Slab, c):
+    """The patch mechanism with the bottom mesh alone (one layer each way): the V_flex of the
+    CSCT's load-rotation relation, whose m_R is that of the flexural (tension) reinforcement."""
     mx = moment_capacity(s.asx, s.dx, s.fy, s.fc)
     my = moment_capacity(s.asy, s.dy, s.fy, s.fc)
-    return 4.0 * (mx + my) / (1.0 - 2.0 * c / (3.0 * s.span))
-
-
-def yield_line_oneway(s: Slab, width=1.0):
-    """One-way slab spanning along x, line load across its width at midspan: P = 4 M / L."""
-    return 4.0 * moment_capacity(s.asx, s.dx, s.fy, s.fc) * width / s.span
+    return _patch_mechanism(mx, my, s.span, c)
 
 
 def _k_size(d):
@@ -88,12 +146,13 @@ def punching_csct(s: Slab, c, r_s=None):
     V_R = 3/4 b0 d sqrt(f_c) / (1 + 15 psi d / (d_g0 + d_g))  (f_c in MPa, d_g0 = 16 mm),
     b0 = 4c + pi d (control perimeter at d/2), intersected with the Level II load-rotation
     relation psi = 1.5 r_s / d f_y / E_s (V / V_flex)^1.5; r_s the distance from the load axis to
-    the line of zero radial moment (the support line: span / 2), V_flex the yield-line load.
-    Returns (V_R, psi at failure)."""
+    the line of zero radial moment (the support line: span / 2), V_flex the yield-line load of
+    the bottom mesh (m_R of the tension reinforcement, as MC2010 defines it). Returns (V_R, psi
+    at failure)."""
     d = s.d
     r_s = 0.5 * s.span if r_s is None else r_s
     b0 = 4.0 * c + math.pi * d
-    vflex = yield_line_patch(s, c)
+    vflex = flexure_bottom_mesh(s, c)
     sq = math.sqrt(s.fc / 1e6) * 1e6
 
     def psi(v):
@@ -132,7 +191,7 @@ class Capacity:
 
 def predict(load, s: Slab = None, plate=0.1, width=1.0):
     """The formulas for one of the tests of examples/validation: load 'centre' (a plate c x c on
-    the slab supported on four edges) or 'line' (a line load on the one-way slab). The
+    the slab supported on four edges) or 'line' (a strip of width c across the one-way slab). The
     governing failure is the lowest of the mode estimates (both punching formulas count as one
     mode, the mean of the two)."""
     s = s or Slab()
@@ -143,7 +202,7 @@ def predict(load, s: Slab = None, plate=0.1, width=1.0):
         punch = 0.5 * (pred["punching EN 1992-1-1"] + pred["punching MC2010 CSCT"])
         gov = "punching" if punch < pred["flexure yield line"] else "flexure"
     elif load == "line":
-        pred = {"flexure yield line": yield_line_oneway(s, width),
+        pred = {"flexure yield line": yield_line_oneway(s, width, plate),
                 "shear EN 1992-1-1": shear_oneway_ec2(s, width)}
         gov = "flexure" if pred["flexure yield line"] < pred["shear EN 1992-1-1"] else "shear"
     else:
