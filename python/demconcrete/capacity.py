@@ -141,6 +141,14 @@ def punching_ec2(s: Slab, c, C=0.18):
     return v * 1e6 * u1 * d
 
 
+def csct_criterion(s: Slab, c, psi):
+    """The CSCT's mean failure criterion alone: the punching resistance of the slab at a slab
+    rotation psi, V_R = 3/4 b0 d sqrt(f_c) / (1 + 15 psi d / (d_g0 + d_g)) (N)."""
+    d = s.d
+    b0 = 4.0 * c + math.pi * d
+    return 0.75 * b0 * d * math.sqrt(s.fc / 1e6) * 1e6 / (1.0 + 15.0 * psi * d / (0.016 + s.dg))
+
+
 def punching_csct(s: Slab, c, r_s=None):
     """fib MC2010 7.3.5 / Muttoni (2008) mean failure criterion
     V_R = 3/4 b0 d sqrt(f_c) / (1 + 15 psi d / (d_g0 + d_g))  (f_c in MPa, d_g0 = 16 mm),
@@ -151,15 +159,13 @@ def punching_csct(s: Slab, c, r_s=None):
     at failure)."""
     d = s.d
     r_s = 0.5 * s.span if r_s is None else r_s
-    b0 = 4.0 * c + math.pi * d
     vflex = flexure_bottom_mesh(s, c)
-    sq = math.sqrt(s.fc / 1e6) * 1e6
 
     def psi(v):
         return 1.5 * r_s / d * s.fy / s.Es * (v / vflex) ** 1.5
 
     def resist(v):
-        return 0.75 * b0 * d * sq / (1.0 + 15.0 * psi(v) * d / (0.016 + s.dg))
+        return csct_criterion(s, c, psi(v))
 
     lo, hi = 0.0, vflex
     if resist(hi) >= hi:           # flexure first: no punching before the yield-line load
@@ -241,11 +247,20 @@ def dem_curve(results):
 
 
 def compare(results, load, plate=0.1, slab=None):
-    """DEM peak against the formulas: {'dem': dem_curve(...), 'code': predict(...), 'ratios'}."""
+    """DEM peak against the formulas: {'dem': dem_curve(...), 'code': predict(...), 'ratios'}.
+    A centre load also gets 'csct_at_dem_rotation': the CSCT failure criterion at the DEM
+    slab's own rotation at its capacity (plate travel over r_s = span / 2), which separates the
+    criterion from the code's load-rotation relation."""
     dem = dem_curve(results)
     code = predict(load, slab, plate)
     ratios = {name: dem["capacity"] / v for name, v in code.predictions.items()}
-    return {"load": load, "dem": dem, "code": code.as_dict(), "ratios": ratios}
+    rec = {"load": load, "dem": dem, "code": code.as_dict(), "ratios": ratios}
+    if load == "centre":
+        s = slab or Slab()
+        psi = dem["disp_at_capacity"] / (0.5 * s.span)
+        v = csct_criterion(s, plate, psi)
+        rec["csct_at_dem_rotation"] = {"psi": psi, "V_R": v, "ratio": dem["capacity"] / v}
+    return rec
 
 
 def plot(record, path):
@@ -292,6 +307,10 @@ def main(argv=None):
     for name, v in rec["code"]["predictions"].items():
         print(f"{name:28s} {v / 1e3:10.1f} {rec['ratios'][name]:14.2f}")
     print(f"governing failure by the formulas: {rec['code']['governing']}")
+    if "csct_at_dem_rotation" in rec:
+        c = rec["csct_at_dem_rotation"]
+        print(f"CSCT failure criterion at the DEM's rotation psi {c['psi']:.4f}: {c['V_R'] / 1e3:.1f} kN "
+              f"(DEM / criterion {c['ratio']:.2f})")
     rec_out = dict(rec)
     rec_out["dem"] = {k: v for k, v in d.items() if k != "curve"}
     with open(os.path.join(a.results, "capacity.json"), "w") as f:

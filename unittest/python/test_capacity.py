@@ -114,6 +114,9 @@ def test_csct_point_is_on_both_curves():
     assert cap.flexure_bottom_mesh(s, c) == pytest.approx(vflex, rel=1e-12)
     rot = 1.5 * (0.5 * s.span) / d * s.fy / s.Es * (v / vflex) ** 1.5
     assert v == pytest.approx(resist, rel=1e-9)
+    assert cap.csct_criterion(s, c, psi) == pytest.approx(resist, rel=1e-12)
+    # at no rotation the criterion is 3/4 b0 d sqrt(f_c)
+    assert cap.csct_criterion(s, c, 0.0) == pytest.approx(0.75 * b0 * d * math.sqrt(38) * 1e6, rel=1e-12)
     assert psi == pytest.approx(rot, rel=1e-9)
     # more steel: a stiffer load-rotation curve and a stronger slab; a larger aggregate too
     stronger = cap.Slab(asx=2 * s.asx, asy=2 * s.asy)
